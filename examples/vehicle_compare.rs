@@ -4,44 +4,14 @@
 //!
 //! `cargo run --release --example vehicle_compare -- [--config vehicle_published.json] [--set section.key=JSON]... [--piston 0|1|3]
 //! [--velocity-ft-s V] [--altitude-ft H]`; without a velocity it flies the default scenario.
-use HypersonicVehicle::model::atmosphere::us76;
-use HypersonicVehicle::model::config::{load_shipped, resolve, DEFAULT_VEHICLE_JSON};
+#[path = "support/cli.rs"]
+mod cli;
+
 use HypersonicVehicle::model::constants::{M_PER_FT, PA_PER_PSF};
-use HypersonicVehicle::model::vehicle::{default_scenario, Simulation};
+use HypersonicVehicle::model::vehicle::Simulation;
 
 fn main() {
-    let mut doc = resolve(DEFAULT_VEHICLE_JSON, &load_shipped).expect("shipped configuration");
-    let mut scenario = default_scenario();
-    let mut velocity_ft_s = None;
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        let v = it.next().unwrap_or_else(|| panic!("{a} needs a value"));
-        match a.as_str() {
-            "--config" => {
-                let text = load_shipped(v).expect("vehicle.json or vehicle_published.json");
-                doc = resolve(&text, &load_shipped).expect("configuration");
-            }
-            "--set" => {
-                let (path, value) = v.split_once('=').expect("--set section.key=JSON");
-                let mut node = &mut doc;
-                for k in path.split('.') {
-                    node = &mut node[k];
-                }
-                *node = serde_json::from_str(value).expect("JSON value");
-            }
-            "--piston" => scenario.piston_theory_order = v.parse().expect("0, 1 or 3"),
-            "--velocity-ft-s" => velocity_ft_s = Some(v.parse::<f64>().expect("number")),
-            "--altitude-ft" => {
-                scenario.trim_altitude = v.parse::<f64>().expect("number") * M_PER_FT
-            }
-            _ => panic!("unknown option {a}"),
-        }
-    }
-    if let Some(v) = velocity_ft_s {
-        let atm = us76(scenario.trim_altitude).expect("altitude");
-        scenario.trim_mach = v * M_PER_FT / atm.a_m_s;
-    }
+    let cli::Case { doc, scenario } = cli::parse(&mut |a, _| panic!("unknown option {a}"));
     let json = doc.to_string();
     let sim = Simulation::new(&json, &scenario, 0.0).unwrap_or_else(|e| {
         eprintln!("{e}");

@@ -119,7 +119,7 @@ fn analytic_trim_forces_balance_on_the_outputs() {
     use HypersonicVehicle::model::constants::EARTH_RADIUS_M;
     const BALANCE_TOL: f64 = 1e-8;
     // default: plates in the freestream (0); published: local flow, the 17 ft plate's leading
-    // edge at 13.85 deg rises above the nacelle line, so its upper face is in the plume (2)
+    // edge at the trim (12.8 deg) rises above the nacelle line, so its upper face is in the plume (2)
     for (json, regime) in [(DEFAULT_VEHICLE_JSON.to_string(), 0), (published_json(), 2)] {
         let sim = Simulation::new(&json, &published_condition(1), 0.0).unwrap();
         let o = sim.outputs();
@@ -137,4 +137,99 @@ fn analytic_trim_forces_balance_on_the_outputs() {
         assert!(o.inlet_force_x.is_finite() && o.inlet_force_z != 0.0);
         assert_eq!(o.elevator_regime, regime);
     }
+}
+
+/// The published trim at V = 7702.08 ft/s, 85 000 ft (Parker et al. 2007 via REFERENCE_DATA.md):
+/// alpha 1.5153 deg, elevator 11.4635 deg, equivalence ratio 0.2514. The tolerances are the
+/// issue's (0.2 deg, 1.5 deg, 0.03): the published values come from a curve fit of a model we
+/// reconstruct; the configuration's one fitted parameter is the hinge station
+/// (vehicle_published.json, geometry.elevator.about).
+#[test]
+fn ref_published_configuration_trims_near_the_published_trim() {
+    const PUBLISHED: (f64, f64, f64) = (1.5153, 11.4635, 0.2514);
+    const TOL: (f64, f64, f64) = (0.2, 1.5, 0.03);
+    let sim = Simulation::new(&published_json(), &published_condition(1), 0.0).unwrap();
+    let o = sim.outputs();
+    let (alpha, de, phi) = (
+        o.trim_alpha.to_degrees(),
+        o.trim_elevator.to_degrees(),
+        o.trim_equivalence_ratio,
+    );
+    println!("trim alpha {alpha:.4} deg, elevator {de:.4} deg, phi {phi:.4}");
+    assert!((alpha - PUBLISHED.0).abs() < TOL.0, "alpha {alpha}");
+    assert!((de - PUBLISHED.1).abs() < TOL.1, "elevator {de}");
+    assert!((phi - PUBLISHED.2).abs() < TOL.2, "phi {phi}");
+}
+
+/// The rigid-body block of the linear model (V, gamma, h, alpha, Q) with the bending modes
+/// frozen at their trim deflection, and with them residualized (quasi-static: eta_dot = 0, eta
+/// from the modal rows), in SI.
+struct RigidBlocks {
+    frozen: nalgebra::DMatrix<f64>,
+    residualized: nalgebra::DMatrix<f64>,
+    full: nalgebra::DMatrix<f64>,
+}
+
+fn rigid_blocks(json: &str, sc: &HypersonicVehicle::model::vehicle::Scenario) -> RigidBlocks {
+    let sim = Simulation::new(json, sc, 0.0).unwrap();
+    let lin = sim.linearize().unwrap();
+    let n = lin.states.len();
+    let full = nalgebra::DMatrix::from_row_slice(n, n, &lin.a);
+    let rigid: Vec<usize> = ["V", "gamma", "h", "alpha", "Q"]
+        .iter()
+        .map(|s| lin.states.iter().position(|x| x == s).unwrap())
+        .collect();
+    let flex: Vec<usize> = (0..n).filter(|i| !rigid.contains(i)).collect();
+    let sub = |r: &[usize], c: &[usize]| {
+        nalgebra::DMatrix::from_fn(r.len(), c.len(), |i, j| full[(r[i], c[j])])
+    };
+    let frozen = sub(&rigid, &rigid);
+    let a_ff = sub(&flex, &flex);
+    let coupling = a_ff.lu().solve(&sub(&flex, &rigid)).unwrap();
+    let residualized = &frozen - sub(&rigid, &flex) * coupling;
+    RigidBlocks {
+        frozen,
+        residualized,
+        full,
+    }
+}
+
+/// The oscillatory pair slower than 0.1 rad/s (the phugoid), as (real part, frequency); None
+/// when the slow roots are all real.
+fn phugoid(a: &nalgebra::DMatrix<f64>) -> Option<(f64, f64)> {
+    a.complex_eigenvalues()
+        .iter()
+        .find(|p| p.im > 0.0 && p.norm() < 0.1)
+        .map(|p| (p.re, p.im))
+}
+
+/// Why the phugoid is slow (issue 10; README "Phugoid"): static aeroelasticity. With the bending
+/// modes frozen at their trim deflection, the rigid-body block's phugoid is seed 000's (piston-
+/// theory slides: -4.9e-5 +- 0.0335j at Mach 8, 85 000 ft; tolerance 20 % on the frequency: a
+/// reconstruction of their vehicle). With the modes free, their quasi-static deflection follows
+/// the dynamic pressure, so the elastic share of the pitching moment grows like q^2 while the
+/// rest grows like q: altitude (density) enters the pitch balance at fixed alpha. dQdot/dh of
+/// the residualized block is then hundreds of times the frozen one (measured 840x), and the
+/// phugoid of the full model is slower by more than a quarter (measured 0.022 against 0.038).
+#[test]
+fn ref_phugoid_is_seed000s_with_the_modes_frozen_and_slowed_by_static_aeroelasticity() {
+    const SEED_000_PHUGOID_RAD_S: f64 = 0.0335;
+    const RECONSTRUCTION_TOL: f64 = 0.20;
+    let b = rigid_blocks(DEFAULT_VEHICLE_JSON, &default_scenario());
+    let (_, w_frozen) = phugoid(&b.frozen).expect("oscillatory phugoid, modes frozen");
+    let (_, w_full) = phugoid(&b.full).expect("oscillatory phugoid, flexible model");
+    let (h, q) = (2, 4);
+    let (dqdh_frozen, dqdh_resid) = (b.frozen[(q, h)], b.residualized[(q, h)]);
+    println!(
+        "phugoid {w_frozen:.4} rad/s (modes frozen), {w_full:.4} (flexible); dQdot/dh {dqdh_frozen:.3e} -> {dqdh_resid:.3e} /(m s^2)"
+    );
+    assert!(
+        (w_frozen / SEED_000_PHUGOID_RAD_S - 1.0).abs() < RECONSTRUCTION_TOL,
+        "frozen-mode phugoid {w_frozen}"
+    );
+    assert!(w_full < 0.75 * w_frozen, "{w_full} vs {w_frozen}");
+    assert!(
+        dqdh_resid.abs() > 100.0 * dqdh_frozen.abs(),
+        "{dqdh_resid} vs {dqdh_frozen}"
+    );
 }

@@ -4,7 +4,8 @@
 //! adds the transmission zeros and writes the MATLAB file.
 //!
 //! ```text
-//! cargo run --release --bin linear_model -- [--mach 8] [--altitude-ft 85000 | --altitude-m M]
+//! cargo run --release --bin linear_model -- [--mach 8 | --velocity-ft-s V]
+//!     [--altitude-ft 85000 | --altitude-m M]
 //!     [--gamma-deg 0] [--fuel 1] [--soak S1,S2,..] [--constant-mass] [--config FILE]
 //!     [--piston 0|1|3] [--stations-ft 30,.. | --stations-m ..] [--stiffness-scale 1]
 //!     [--canard] [--out FILE]
@@ -18,13 +19,17 @@
 //! * `--canard`: enables the configuration's canard (`geometry.canard.enabled`), which adds the
 //!   canard input.
 //! * `--piston`: `piston_theory_order` (0 quasi-steady, 1 linear, 3 third order).
+//! * `--velocity-ft-s`: the trim speed instead of the Mach number (converted with the US 1976
+//!   speed of sound at the trim altitude), e.g. the published 7702.08 ft/s.
 //!
 //! Units: SI (m, s, rad, m/s); n_z in g. Poles in 1/s.
 use nalgebra::{Complex, DMatrix};
 use serde_json::{json, Value};
 use std::io::Write;
-use HypersonicVehicle::model::config::DEFAULT_VEHICLE_JSON;
+use HypersonicVehicle::model::atmosphere::us76;
+use HypersonicVehicle::model::config::{load_shipped, resolve, DEFAULT_VEHICLE_JSON};
 use HypersonicVehicle::model::constants::M_PER_FT;
+use HypersonicVehicle::model::error::ModelError;
 use HypersonicVehicle::model::vehicle::{default_scenario, Inputs, Linearization, Simulation};
 
 /// Number of rigid-body states at the head of the linear model (V, gamma, h, alpha, Q).
@@ -68,13 +73,31 @@ fn fail(msg: &str) -> ! {
     std::process::exit(1)
 }
 
+/// The text of `--config`: a file, or the name of a shipped configuration (`vehicle.json`,
+/// `vehicle_published.json`).
+fn load_config(p: &str) -> String {
+    match std::fs::read_to_string(p) {
+        Ok(t) => t,
+        Err(e) => load_shipped(p).unwrap_or_else(|_| fail(&format!("{p}: {e}"))),
+    }
+}
+
 /// The vehicle configuration with the requested modifications.
 fn configuration(args: &Args) -> String {
     let text = match args.value("--config") {
-        Some(p) => std::fs::read_to_string(p).unwrap_or_else(|e| fail(&format!("{p}: {e}"))),
+        Some(p) => load_config(p),
         None => DEFAULT_VEHICLE_JSON.to_string(),
     };
-    let mut doc: Value = serde_json::from_str(&text).unwrap_or_else(|e| fail(&e.to_string()));
+    // A layered file's "base" is looked up beside it, then among the shipped configurations.
+    let dir = args
+        .value("--config")
+        .and_then(|p| std::path::Path::new(p).parent().map(|d| d.to_path_buf()));
+    let load = |name: &str| match &dir {
+        Some(d) if d.join(name).is_file() => std::fs::read_to_string(d.join(name))
+            .map_err(|e| ModelError::Config(format!("{name}: {e}"))),
+        _ => load_shipped(name),
+    };
+    let mut doc: Value = resolve(&text, &load).unwrap_or_else(|e| fail(&e.to_string()));
     if let Some(k) = args.number("--stiffness-scale") {
         if !(k > 0.0 && k.is_finite()) {
             fail("--stiffness-scale must be positive");
@@ -190,6 +213,12 @@ fn main() {
         sc.trim_altitude = h * M_PER_FT;
     }
     sc.trim_altitude = args.number("--altitude-m").unwrap_or(sc.trim_altitude);
+    if let Some(v) = args.number("--velocity-ft-s") {
+        match us76(sc.trim_altitude) {
+            Ok(atm) => sc.trim_mach = v * M_PER_FT / atm.a_m_s,
+            Err(e) => fail(&e.to_string()),
+        }
+    }
     if let Some(g) = args.number("--gamma-deg") {
         sc.trim_flight_path_angle = g.to_radians();
     }
