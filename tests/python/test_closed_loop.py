@@ -43,21 +43,8 @@ COSIM_DEVIATION_M = 0.19
 SAME_SCHEME_M = 0.003
 
 
-#: Masters that do not run the current vehicle FMU: with the vehicle of main at a27e489 (after the
-#: feedthrough merge) ecos 0.7.2 and fmucontainer 2.0 read every vehicle output as 0 (altitude
-#: 0.0, Mach 1.6e-8 after initialization, no message logged), while the vehicle of main at
-#: 39e23ad ran in both and matched fmpy and libcosim (README figures). Cause not found yet.
-BROKEN = {
-    "ecospy": "ecospy 0.7.2 reads the current vehicle FMU's outputs as 0 (see BROKEN)",
-    "fmucontainer -sequential": "fmucontainer 2.0 reads the current vehicle FMU's outputs as 0 "
-    "(see BROKEN)",
-}
-
-
 @functools.cache
 def run(master: str, step: float = STEP):
-    if master in BROKEN:
-        pytest.skip(BROKEN[master])
     return cl.MASTERS[master](SECONDS, step)
 
 

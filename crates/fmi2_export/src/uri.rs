@@ -3,8 +3,8 @@
 //! Forms accepted (RFC 8089 and what importers really send), percent-encoded, with or without a
 //! trailing slash: `file:/a/b`, `file:///a/b`, `file://localhost/a/b`; on Windows also the drive
 //! forms `file:///C:/a/b`, `file:/C:/a/b`, `file://localhost/C:/a/b`, `file://C:/a/b`, and UNC
-//! shares `file://server/share/a/b` and `file:////server/share/a/b`. Some importers pass a plain
-//! path, which is used as it is.
+//! shares `file://server/share/a/b` and `file:////server/share/a/b`; on POSIX `file:////a/b` is
+//! the local `/a/b` (what ecos passes). Some importers pass a plain path, which is used as it is.
 
 use std::path::PathBuf;
 
@@ -50,11 +50,14 @@ pub fn local_path(location: &str, style: PathStyle) -> Result<String, String> {
         }
         return Ok(location.to_string());
     }
-    // The four-slash UNC form file:////server/share is file://server/share (the URL parser would
-    // otherwise drop the empty segment and lose the server).
-    let unc = location[5..]
-        .strip_prefix("////")
-        .map(|rest| format!("file://{rest}"));
+    // Four slashes: an empty authority and a path starting with "//" (RFC 3986). On Windows that
+    // is the UNC form file:////server/share = file://server/share (RFC 8089 E.3.2; the URL parser
+    // would otherwise drop the empty segment and lose the server). On POSIX it is a local path:
+    // ecos 0.7 passes "file:///" + "/tmp/..." this way, and "//tmp" is "/tmp" there.
+    let unc = location[5..].strip_prefix("////").map(|rest| match style {
+        PathStyle::Windows => format!("file://{rest}"),
+        PathStyle::Posix => format!("file:///{rest}"),
+    });
     let parsed = url::Url::parse(unc.as_deref().unwrap_or(location))
         .map_err(|e| format!("resource location {location:?} is not a valid URI: {e}"))?;
     let host = match parsed.host_str() {
@@ -151,6 +154,9 @@ mod tests {
             "FILE:///tmp/hv%20res",
             "file:///tmp/hv res",
             "/tmp/hv res",
+            // Empty authority, path "//tmp/..." (RFC 3986), which POSIX resolves as /tmp/...:
+            // ecos 0.7.2 joins "file:///" and the absolute path.
+            "file:////tmp/hv%20res",
         ];
         all_name(Posix, "/tmp/hv res", &forms);
         assert_eq!(ok("file:///", Posix), "/");
@@ -215,6 +221,11 @@ mod tests {
             dir.to_str().unwrap().to_string(),
         ] {
             assert_eq!(resource_dir(&loc).unwrap(), dir, "{loc}");
+        }
+        if cfg!(not(windows)) {
+            // ecos's form: "file:///" joined with the absolute path.
+            let ecos = format!("file:///{}", dir.to_str().unwrap());
+            assert_eq!(resource_dir(&ecos).unwrap(), dir, "{ecos}");
         }
     }
 }
