@@ -4,7 +4,8 @@ master this project tests, for one 100 ft climb command at Mach 8, 85 000 ft; an
 built-in autopilot for comparison. Each run returns (t, altitude change in m, Mach) sampled at
 the communication points.
 
-    python scripts/closed_loop.py [--seconds 60] [--step 0.01] [--plot docs/closed_loop.png]
+    python scripts/closed_loop.py [--seconds 60] [--step 0.01] [--repeat 3] [--halve]
+        [--plot docs/closed_loop.png]
 
 Needs dist/HypersonicVehicle.fmu, dist/HypersonicAutopilot.fmu, dist/HypersonicClosedLoop.ssp
 and dist/OspSystemStructure.xml (packaging/build_fmu.py, then packaging/build_autopilot_fmu.py).
@@ -199,19 +200,37 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--seconds", type=float, default=60.0)
     ap.add_argument("--step", type=float, default=0.01)
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="run each master this many times and report the median wall time")
+    ap.add_argument("--halve", action="store_true",
+                    help="also run at half the step: the deviations from the built-in autopilot")
     ap.add_argument("--plot", default=None)
     args = ap.parse_args()
-    runs = {}
+    runs, walls = {}, {}
     for name, f in MASTERS.items():
-        t0 = time.perf_counter()
-        runs[name] = f(args.seconds, args.step)
-        wall = time.perf_counter() - t0
+        walls[name] = []
+        for _ in range(args.repeat):
+            t0 = time.perf_counter()
+            runs[name] = f(args.seconds, args.step)
+            walls[name].append(time.perf_counter() - t0)
         t, dh, mach = runs[name]
-        print(f"{name:26s} wall {wall:6.2f} s  dh(end) {dh[-1] / 0.3048:8.3f} ft  "
-              f"Mach {mach[0]:.5f} -> {mach[-1]:.5f}")
+        print(f"{name:26s} wall {np.median(walls[name]):6.2f} s (median of {args.repeat}: "
+              f"{' '.join(f'{w:.2f}' for w in walls[name])})  dh(end) {dh[-1] / 0.3048:8.3f} ft  "
+              f"max |Mach - 8| {np.max(np.abs(mach - 8.0)):.5f}")
     ref = runs["built-in autopilot"]
+    half = {}
+    if args.halve:
+        half = {name: f(args.seconds, args.step / 2) for name, f in MASTERS.items()}
     for name, run in runs.items():
-        print(f"{name:26s} max |dh - built-in| {deviation(run, ref):.4f} m")
+        line = f"{name:26s} max |dh - built-in| {deviation(run, ref):.4e} m at h = {args.step}"
+        if half:
+            d = deviation(half[name], half["built-in autopilot"])
+            line += f", {d:.4e} m at h/2 (ratio {d / max(deviation(run, ref), 1e-300):.3f})"
+        print(line)
+    pairs = [("fmucontainer -sequential", "fmpy loop"), ("ecospy", "libcosimpy"),
+             ("libcosimpy", "fmpy loop")]
+    for a, b in pairs:
+        print(f"{a} vs {b}: max |dh difference| {deviation(runs[a], runs[b]):.3e} m")
     if args.plot:
         plot(runs, args.plot)
     return 0

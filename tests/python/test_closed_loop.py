@@ -22,25 +22,27 @@ SECONDS = 60.0
 STEP = 0.01
 
 #: Mach held within this of 8 over the run: the built-in autopilot's own excursion in this
-#: manoeuvre is 0.0034 (the airspeed loop at 0.1 /s lets the climb trade speed for a while).
+#: manoeuvre is 0.0031 (the airspeed loop at 0.1 /s lets the climb trade speed for a while).
 MACH_BAND = 0.01
 #: The climb reaches the command: 100 ft commanded; the law's altitude loop (0.05 rad/s) with
-#: its integrator gets 119.7 ft after 60 s (built-in, fmpy, libcosim, ecos, container alike).
-CLIMB_RANGE_FT = (90.0, 130.0)
+#: its integrator overshoots it: 128.3 ft after 60 s (built-in, fmpy, libcosim, ecos, container
+#: alike, scripts/closed_loop.py with the vehicle of main at cac95bd; 119.7 ft with 39e23ad's vehicle, whose
+#: trim differed). The band takes the overshoot of either, not a climb that stalls or runs on.
+CLIMB_RANGE_FT = (90.0, 140.0)
 #: Largest altitude difference from the built-in autopilot explained by co-simulation. The
 #: built-in law acts on the continuous state; a master holds the controller's output over a
-#: communication step h (zero-order hold: fmpy loop and sequential container, 0.0315 m at
-#: h = 0.01 s, 0.0158 m at h/2) and the Jacobi masters (libcosim, ecos) also feed the vehicle the
-#: controller's output of the previous step (one-step delay: 0.0953 m at h, 0.0476 m at h/2).
-#: Both halve with the step, so they are first-order step effects; the bound is twice the
-#: largest at h = 0.01 s.
-COSIM_DEVIATION_M = 0.19
+#: communication step h (zero-order hold: fmpy loop and sequential container, 0.0184 m at
+#: h = 0.01 s, 0.0092 m at h/2) and the Jacobi masters (libcosim, ecos) also feed the vehicle the
+#: controller's output of the previous step (one-step delay: 0.0554 m at h, 0.0277 m at h/2;
+#: `scripts/closed_loop.py --halve`). Both halve with the step (ratios 0.501 and 0.500), so they
+#: are first-order step effects; the bound is twice the largest at h = 0.01 s.
+COSIM_DEVIATION_M = 0.11
 #: Masters of the same scheme agree closer than the schemes differ (0.0315 m): measured at
 #: h = 0.01 s, ecos and libcosim 2.5e-6 m apart (ecos accumulates t += h, so its communication
-#: points drift from k h by round-off), the container and the fmpy loop 9.1e-4 m (the container
+#: points drift from k h by round-off), the container and the fmpy loop 1.14e-3 m (the container
 #: initializes the vehicle before the autopilot's first output reaches it, as it warns, so its
 #: first step flies with zero increments). The bound is three times the larger.
-SAME_SCHEME_M = 0.003
+SAME_SCHEME_M = 0.0035
 
 
 @functools.cache
