@@ -27,6 +27,7 @@ fn main() {
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=src/fmi2");
     println!("cargo:rerun-if-changed=crates/fmi2_export/src/types.rs");
+    println!("cargo:rerun-if-changed=crates/fmi2_export/src/entry_points.rs");
     println!("cargo:rerun-if-changed=cbindgen.toml");
     let manifest = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").unwrap());
     let out_dir = PathBuf::from(std::env::var("OUT_DIR").unwrap());
@@ -363,11 +364,12 @@ fn camel(s: &str) -> String {
 fn generate_header(manifest: &std::path::Path, out_dir: &std::path::Path) {
     let config =
         cbindgen::Config::from_file(manifest.join("cbindgen.toml")).expect("cbindgen.toml");
-    // Only the FMI layer: its C types and the exported functions.
+    // Only the FMI layer: its C types and the exported functions (the file that
+    // `fmi2_export::export_fmi2!` includes in src/fmi2/mod.rs).
     match cbindgen::Builder::new()
         .with_config(config)
         .with_src(manifest.join("crates/fmi2_export/src/types.rs"))
-        .with_src(manifest.join("src/fmi2/mod.rs"))
+        .with_src(manifest.join("crates/fmi2_export/src/entry_points.rs"))
         .generate()
     {
         Ok(b) => {

@@ -183,6 +183,10 @@ def container(seconds, step):
 def _result(rows):
     """(t, altitude change from the trim altitude in m, Mach)."""
     r = np.array(rows, dtype=float)
+    if r[0, 1] == 0.0:
+        # ecos and fmucontainer go on after a failed fmi2Instantiate and read every output as 0.
+        raise RuntimeError("the vehicle's altitude reads 0: its instance did not start (ecos: "
+                           "ecospy.lib.EcosLib.set_log_level('debug') shows the FMU's message)")
     return r[:, 0], r[:, 1] - TRIM_ALTITUDE_M, r[:, 2]
 
 

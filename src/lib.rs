@@ -2,7 +2,7 @@
 //! FMI 2.0 Co-Simulation interface.
 //!
 //! * [`model`] holds the physics: pure Rust, no FFI, no I/O.
-//! * `fmi2` (private) holds the C entry points; it is the only place with `unsafe`.
+//! * `fmi2` (private) holds the C entry points (`fmi2_export::export_fmi2!`'s, the only `unsafe`).
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 

@@ -1,5 +1,6 @@
 //! One FMU instance: the FMI 2.0 Co-Simulation state machine, the value arrays, and the
-//! simulation it wraps. Everything here is safe Rust; `boundary.rs` turns C arguments into slices.
+//! simulation it wraps. Everything here is safe Rust; `fmi2_export::entry` turns C arguments
+//! into slices.
 //!
 //! Longer than 500 lines on purpose: the bodies of the FMI functions (life cycle, get/set,
 //! stepping, status, FMU state) sit beside the state they guard. The modes and the call table of
@@ -15,7 +16,7 @@ use fmi2_export::types::fmi2Status::{self, *};
 use std::ffi::CString;
 use std::path::PathBuf;
 
-pub use fmi2_export::machine::{allowed, Mode};
+pub use fmi2_export::machine::Mode;
 
 /// The saved state's flags: bit 0 terminated, bit 1 dirty, bits 2.. the changed inputs.
 const FLAG_CHANGED_INPUTS_SHIFT: u32 = 2;

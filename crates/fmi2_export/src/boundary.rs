@@ -14,6 +14,8 @@ pub trait Component: Tagged {
     fn mode(&self) -> Mode;
     fn set_mode(&mut self, mode: Mode);
     fn logger(&self) -> &Logger;
+    /// Clears the tag before the instance is freed (a freed pointer passed back is not ours).
+    fn clear_magic(&mut self);
 }
 
 /// Runs `body` on the instance behind `c` if `func` may be called in its current mode.
@@ -202,6 +204,9 @@ macro_rules! component {
             }
             fn logger(&self) -> &$crate::logger::Logger {
                 &self.logger
+            }
+            fn clear_magic(&mut self) {
+                self.magic = 0;
             }
         }
     };

@@ -6,15 +6,24 @@
 //! * [`envelope`]: the versioned, checksummed format of serialized FMU states;
 //! * [`logger`]: logging through the importer's callback;
 //! * [`uri`] and [`resources`]: the resource location URI and a bounded reader of its files;
-//! * [`values`]: the value arrays of an instance and their checked access by value reference.
+//! * [`values`]: the value arrays of an instance and their checked access by value reference;
+//! * [`model`], [`entry`] and [`export_fmi2!`]: what an instance provides, the generic bodies of
+//!   the 34 entry points, and the macro that exports them from an FMU's crate.
 #![deny(unsafe_op_in_unsafe_fn)]
 #![allow(non_snake_case)]
 
 pub mod boundary;
+pub mod entry;
 pub mod envelope;
 pub mod logger;
 pub mod machine;
+pub mod model;
 pub mod resources;
 pub mod types;
 pub mod uri;
 pub mod values;
+
+/// The C library types of the exported signatures (`size_t`, `c_char`), for [`export_fmi2!`].
+pub use libc;
+
+include!(concat!(env!("OUT_DIR"), "/export_fmi2.rs"));

@@ -3,7 +3,8 @@
 //! close the loop around the vehicle FMU run with `sas_enabled = false`.
 //!
 //! * [`instance`]: the instance (safe Rust);
-//! * `ffi`: the C entry points through `fmi2_export::boundary` (the only `unsafe`).
+//! * `ffi`: its `fmi2_export::model::Model` implementation, and the 34 C entry points of
+//!   `fmi2_export::export_fmi2!` (the only `unsafe`, in `fmi2_export`).
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 
