@@ -112,3 +112,116 @@ fn regress_set_rules() {
     assert_eq!(i.set_real(&[vr::ALPHA as u32], &[f64::NAN]), fmi2Error);
     assert_eq!(i.set_real(&[99], &[0.0]), fmi2Error);
 }
+
+/// The exported C functions (fmi2_export::export_fmi2!) on this FMU: argument checks, the
+/// call table, the FMU state through its serialized form, and types this FMU does not have.
+#[test]
+fn regress_c_entry_points() {
+    use crate::ffi::*;
+    use fmi2_export::types::*;
+    use std::ptr::{null, null_mut};
+
+    let guid = std::ffi::CString::new(GUID).unwrap();
+    // SAFETY: every call below passes valid pointers or NULL with lengths that match (FMI 2.0).
+    unsafe {
+        let wrong = fmi2Instantiate(
+            c"a".as_ptr(),
+            fmi2CoSimulation,
+            c"{x}".as_ptr(),
+            null(),
+            null(),
+            0,
+            0,
+        );
+        assert!(wrong.is_null(), "a foreign GUID is refused");
+        let me = fmi2Instantiate(
+            c"a".as_ptr(),
+            fmi2ModelExchange,
+            guid.as_ptr(),
+            null(),
+            null(),
+            0,
+            0,
+        );
+        assert!(me.is_null(), "Model Exchange is refused");
+        let c = fmi2Instantiate(
+            c"a".as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            null(),
+            null(),
+            0,
+            0,
+        );
+        assert!(!c.is_null());
+        assert_eq!(
+            fmi2DoStep(c, 0.0, 0.1, 0),
+            fmi2Error,
+            "no step before initialization"
+        );
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
+        let cmd = [vr::COMMAND_DELTA_ALTITUDE as u32];
+        assert_eq!(fmi2SetReal(c, cmd.as_ptr(), 1, [30.48].as_ptr()), fmi2OK);
+        assert_eq!(
+            fmi2SetReal(c, cmd.as_ptr(), 1, null()),
+            fmi2Error,
+            "NULL values"
+        );
+        let mut i = [0];
+        assert_eq!(
+            fmi2GetInteger(c, [0].as_ptr(), 1, i.as_mut_ptr()),
+            fmi2Error,
+            "no Integers"
+        );
+        assert_eq!(
+            fmi2GetInteger(c, null(), 0, null_mut()),
+            fmi2OK,
+            "none asked"
+        );
+        assert_eq!(fmi2DoStep(c, 0.0, 0.5, 0), fmi2OK);
+        let mut state: fmi2FMUstate = null_mut();
+        assert_eq!(fmi2GetFMUstate(c, &mut state), fmi2OK);
+        let mut n = 0;
+        assert_eq!(fmi2SerializedFMUstateSize(c, state, &mut n), fmi2OK);
+        let mut bytes = vec![0 as fmi2Byte; n];
+        assert_eq!(
+            fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr(), n - 1),
+            fmi2Error
+        );
+        assert_eq!(
+            fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr(), n),
+            fmi2OK
+        );
+        assert_eq!(fmi2DoStep(c, 0.5, 0.5, 0), fmi2OK);
+        let integral = [vr::ALTITUDE_ERROR_INTEGRAL as u32];
+        let mut y = [0.0];
+        assert_eq!(fmi2GetReal(c, integral.as_ptr(), 1, y.as_mut_ptr()), fmi2OK);
+        assert_eq!(y[0], 10.0, "the 10 m band for 1 s");
+        let mut restored: fmi2FMUstate = null_mut();
+        bytes[n / 2] ^= 1;
+        assert_eq!(
+            fmi2DeSerializeFMUstate(c, bytes.as_ptr(), n, &mut restored),
+            fmi2Error
+        );
+        bytes[n / 2] ^= 1;
+        assert_eq!(
+            fmi2DeSerializeFMUstate(c, bytes.as_ptr(), n, &mut restored),
+            fmi2OK
+        );
+        assert_eq!(fmi2SetFMUstate(c, restored), fmi2OK);
+        assert_eq!(fmi2GetReal(c, integral.as_ptr(), 1, y.as_mut_ptr()), fmi2OK);
+        assert_eq!(y[0], 5.0, "back at 0.5 s");
+        assert_eq!(fmi2CancelStep(c), fmi2Error, "no step is pending");
+        for s in [&mut state, &mut restored] {
+            assert_eq!(fmi2FreeFMUstate(c, s), fmi2OK);
+            assert!(s.is_null());
+        }
+        let mut t = 0.0;
+        assert_eq!(fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut t), fmi2OK);
+        assert_eq!(t, 0.5);
+        assert_eq!(fmi2Terminate(c), fmi2OK);
+        fmi2FreeInstance(c);
+    }
+}
