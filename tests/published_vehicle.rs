@@ -118,9 +118,16 @@ fn analytic_fmu_selects_the_published_configuration() {
 fn analytic_trim_forces_balance_on_the_outputs() {
     use HypersonicVehicle::model::constants::EARTH_RADIUS_M;
     const BALANCE_TOL: f64 = 1e-8;
-    // default: plates in the freestream (0); published: local flow, the 17 ft plate's leading
-    // edge at 13.85 deg rises above the nacelle line, so its upper face is in the plume (2)
-    for (json, regime) in [(DEFAULT_VEHICLE_JSON.to_string(), 0), (published_json(), 2)] {
+    // Both configurations take the local flow: the leading edge of the default 10 ft plate at
+    // 17.7 deg and of the published 17 ft plate at 13.85 deg rises above the nacelle line, so the
+    // upper face is in the plume (2); the default with its plates in the freestream (0) as well.
+    let mut free: serde_json::Value = serde_json::from_str(DEFAULT_VEHICLE_JSON).unwrap();
+    free["aero"]["control_surface_inflow"] = serde_json::json!("freestream");
+    for (json, regime) in [
+        (DEFAULT_VEHICLE_JSON.to_string(), 2),
+        (free.to_string(), 0),
+        (published_json(), 2),
+    ] {
         let sim = Simulation::new(&json, &published_condition(1), 0.0).unwrap();
         let o = sim.outputs();
         let (sa, ca) = o.alpha.sin_cos();

@@ -80,7 +80,11 @@ fn analytic_trim_is_an_equilibrium() {
 }
 
 /// Step halving on the coupled vehicle (RK4 and the midpoint rule): differences between
-/// successive halvings shrink by 2^p.
+/// successive halvings shrink by 2^p. The three steps must lie where the error is asymptotic:
+/// measured against a run at 6.25e-5 s, eta_1's RK4 error over h^4 stays within 8.4-9.5 from
+/// h = 0.01 to 0.001 s (both elevator inflows). In the configuration before the issue-10
+/// structure its sign changed near h = 0.006 s (RK4's h^5 amplitude error of the flexible
+/// modes cancelling the h^4 term): a smooth error curve, yet a three-point order of 6.3.
 #[test]
 fn analytic_vehicle_integrator_order() {
     for (method, p) in [(4, 4.0), (2, 2.0)] {

@@ -61,7 +61,7 @@
       <Real unit="1/m" start="6.5e-4"/>
     </ScalarVariable>
     <!-- 8 --><ScalarVariable name="reference_alpha" valueReference="7" causality="parameter" variability="fixed" description="Trim angle of attack the law regulates about: set it to the vehicle's trim_alpha (default: the vehicle's default Mach 8, 85 000 ft trim)">
-      <Real unit="rad" start="0.0241519543"/>
+      <Real unit="rad" start="0.0241604316"/>
     </ScalarVariable>
     <!-- 9 --><ScalarVariable name="reference_altitude" valueReference="8" causality="parameter" variability="fixed" description="Altitude set-point before commands: set it to the vehicle's trim_altitude">
       <Real unit="m" start="25908.0"/>
@@ -70,7 +70,7 @@
       <Real unit="m/s" start="2391.96091"/>
     </ScalarVariable>
     <!-- 11 --><ScalarVariable name="alpha" valueReference="10" causality="input" variability="continuous" description="Measured angle of attack (vehicle output alpha)">
-      <Real unit="rad" start="0.0241519543"/>
+      <Real unit="rad" start="0.0241604316"/>
     </ScalarVariable>
     <!-- 12 --><ScalarVariable name="pitch_rate" valueReference="11" causality="input" variability="continuous" description="Measured pitch rate (vehicle output pitch_rate)">
       <Real unit="rad/s" start="0.0"/>

@@ -111,5 +111,5 @@ pub const REAL_START: [f64; 21] = [
 
 /// The vehicle's trim_alpha and trim_velocity at its default condition (tests/python checks
 /// them against the vehicle FMU).
-pub const REFERENCE_ALPHA_START: f64 = 0.0241519543;
+pub const REFERENCE_ALPHA_START: f64 = 0.0241604316;
 pub const REFERENCE_VELOCITY_START: f64 = 2391.96091;
