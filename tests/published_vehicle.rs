@@ -216,8 +216,8 @@ fn phugoid(a: &nalgebra::DMatrix<f64>) -> Option<(f64, f64)> {
 /// reconstruction of their vehicle). With the modes free, their quasi-static deflection follows
 /// the dynamic pressure, so the elastic share of the pitching moment grows like q^2 while the
 /// rest grows like q: altitude (density) enters the pitch balance at fixed alpha. dQdot/dh of
-/// the residualized block is then hundreds of times the frozen one (measured 840x), and the
-/// phugoid of the full model is slower by more than a quarter (measured 0.022 against 0.038).
+/// the residualized block is then hundreds of times the frozen one (measured 3500x), and the
+/// phugoid of the full model is slower by more than a quarter (measured 0.0116 against 0.0375).
 #[test]
 fn ref_phugoid_is_seed000s_with_the_modes_frozen_and_slowed_by_static_aeroelasticity() {
     const SEED_000_PHUGOID_RAD_S: f64 = 0.0335;
