@@ -1,10 +1,13 @@
 //! The integrators against a converged reference on the default experiment (the 1 deg elevator
 //! doublet of the golden run, the autopilot on): classical RK4 at `integrator_step` 5e-4 s is the
 //! reference (issue 11), and each method at the default 0.01 s step is measured against it as
-//! the largest error over the run divided by the reference's excursion (max - min).
+//! the largest error over the run divided by the reference's excursion (max - min). With
+//! `dynamic_propulsion` the reference is RK4 at 1e-5 s (issue 11), too slow to run each time: it
+//! is recorded in `tests/data/dynamic_propulsion_rk4_1e-5.txt` by
+//! `BLESS=1 cargo test --release --test integrators -- --ignored reference_file`.
 
 use HypersonicVehicle::model::config::DEFAULT_VEHICLE_JSON;
-use HypersonicVehicle::model::vehicle::{default_scenario, Inputs, Outputs, Simulation};
+use HypersonicVehicle::model::vehicle::{default_scenario, Inputs, Scenario, Simulation, Words};
 
 /// Communication step and length of the default experiment (modelDescription.xml).
 const H: f64 = 0.01;
@@ -13,22 +16,45 @@ const STEPS: usize = 2000;
 const DOUBLET: [(usize, f64); 3] = [(200, 1.0), (300, -1.0), (400, 0.0)];
 
 /// The third mode no worse than RK4 at 0.01 s (issue 11: 1.3e-2 of its excursion; measured
-/// 4.0e-4 with ETD2, 3.5e-2 with RK4 on this vehicle).
+/// 3.2e-4 with the exponential integrator, 3.5e-2 with RK4 on this vehicle).
 const MODE3_TARGET: f64 = 1.3e-2;
-/// The rigid-body states: ETD2 at 0.01 s reaches 0.9e-4 (alpha) to 4.2e-4 (V) of their
-/// excursions, measured; this bound guards that level. It is NOT issue 11's target of 3e-5,
-/// which RK4 meets at 0.01 s and ETD2 does not yet (the error comes from the frozen Jacobian's
-/// rigid-body part; see the README's integrator paragraph).
-const RIGID_LEVEL: f64 = 6e-4;
+/// The rigid-body states within 3e-5 of their excursions (issue 11; RK4 at 0.01 s: 3.0e-5 on
+/// pitch rate; the exponential integrator, measured: 1.7e-7 (h) to 2.6e-6 (Q)).
+const RIGID_TARGET: f64 = 3e-5;
 
-/// The rigid-body outputs and the modal coordinates, in that order, at every point.
-fn run(method: i32, step: f64) -> Vec<[f64; 8]> {
+/// Every how many communication points the dynamic-propulsion reference is recorded.
+const RECORD_EVERY: usize = 5;
+const DYNAMIC_REFERENCE: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/tests/data/dynamic_propulsion_rk4_1e-5.txt"
+);
+
+/// The quantities compared: rigid body, modal coordinates and (dynamic propulsion) the duct.
+const NAMES: [&str; 11] = [
+    "V", "gamma", "h", "alpha", "Q", "eta_1", "eta_2", "eta_3", "rho_s", "mdot", "rho_s*Tt",
+];
+type Row = [f64; 11];
+
+fn scenario(method: i32, step: f64, dynamic: bool) -> Scenario {
     let mut sc = default_scenario();
     sc.integrator_method = method;
     sc.integrator_step = step;
-    let mut sim = Simulation::new(DEFAULT_VEHICLE_JSON, &sc, 0.0).expect("initialization");
-    let mut de = 0.0;
-    let pick = |o: &Outputs| {
+    sc.dynamic_propulsion = dynamic;
+    sc
+}
+
+/// The compared quantities at every communication point of the default experiment.
+fn run(method: i32, step: f64, dynamic: bool) -> Vec<Row> {
+    let mut sim = Simulation::new(DEFAULT_VEHICLE_JSON, &scenario(method, step, dynamic), 0.0)
+        .expect("initialization");
+    let pick = |sim: &Simulation| {
+        let (o, x) = (sim.outputs(), sim.state());
+        let n = x.len();
+        let duct = if dynamic {
+            [x[n - 3], x[n - 2], x[n - 1]]
+        } else {
+            [0.0; 3]
+        };
         [
             o.velocity,
             o.flight_path_angle,
@@ -38,9 +64,13 @@ fn run(method: i32, step: f64) -> Vec<[f64; 8]> {
             o.eta[0],
             o.eta[1],
             o.eta[2],
+            duct[0],
+            duct[1],
+            duct[2],
         ]
     };
-    let mut out = vec![pick(sim.outputs())];
+    let mut de = 0.0;
+    let mut out = vec![pick(&sim)];
     for k in 0..STEPS {
         if let Some((_, a)) = DOUBLET.iter().find(|(at, _)| *at == k) {
             de = a.to_radians();
@@ -50,74 +80,179 @@ fn run(method: i32, step: f64) -> Vec<[f64; 8]> {
             ..Inputs::default()
         };
         sim.do_step(k as f64 * H, H, &inp).expect("step");
-        out.push(pick(sim.outputs()));
+        out.push(pick(&sim));
     }
     out
 }
 
-/// Largest error relative to the reference's excursion, per quantity.
-fn errors(run: &[[f64; 8]], reference: &[[f64; 8]]) -> [f64; 8] {
-    let mut e = [0.0; 8];
+/// Largest error relative to the reference's excursion, per quantity (a quantity without
+/// excursion gives NaN).
+fn errors<'a>(run: impl Iterator<Item = &'a Row>, reference: &[Row]) -> Row {
+    let mut worst = [0.0f64; 11];
+    for (a, b) in run.zip(reference) {
+        for q in 0..11 {
+            worst[q] = worst[q].max((a[q] - b[q]).abs());
+        }
+    }
+    let mut e = [0.0; 11];
     for (q, e) in e.iter_mut().enumerate() {
         let (lo, hi) = reference
             .iter()
             .fold((f64::MAX, f64::MIN), |(a, b), r| (a.min(r[q]), b.max(r[q])));
-        let worst = run
-            .iter()
-            .zip(reference)
-            .fold(0.0f64, |m, (a, b)| m.max((a[q] - b[q]).abs()));
-        *e = worst / (hi - lo);
+        *e = worst[q] / (hi - lo);
     }
     e
 }
 
-const NAMES: [&str; 8] = ["V", "gamma", "h", "alpha", "Q", "eta_1", "eta_2", "eta_3"];
+fn show(name: &str, e: &Row, count: usize) {
+    let shown: Vec<String> = NAMES
+        .iter()
+        .zip(e)
+        .take(count)
+        .map(|(n, v)| format!("{n} {v:.2e}"))
+        .collect();
+    println!("{name} at {H} s, error / excursion: {}", shown.join(", "));
+}
+
+fn assert_targets(e: &Row) {
+    for (n, v) in NAMES.iter().zip(e).take(5) {
+        assert!(*v < RIGID_TARGET, "{n}: {v:.3e} of its excursion");
+    }
+    assert!(e[7] < MODE3_TARGET, "eta_3: {:.3e} of its excursion", e[7]);
+}
 
 #[test]
 #[ignore = "slow: 40 000 reference RK4 steps; run with cargo test --release -- --ignored"]
 fn ref_exponential_integrator_meets_the_accuracy_targets() {
-    let reference = run(4, 5e-4);
-    for (name, method) in [("RK4", 4), ("ETD2", 6)] {
-        let e = errors(&run(method, H), &reference);
-        let shown: Vec<String> = NAMES
-            .iter()
-            .zip(&e)
-            .map(|(n, v)| format!("{n} {v:.2e}"))
-            .collect();
-        println!("{name} at {H} s, error / excursion: {}", shown.join(", "));
+    let reference = run(4, 5e-4, false);
+    for (name, method) in [("RK4", 4), ("exponential", 6)] {
+        let e = errors(run(method, H, false).iter(), &reference);
+        show(name, &e, 8);
         if method == 6 {
-            for (n, v) in NAMES.iter().zip(&e).take(5) {
-                assert!(*v < RIGID_LEVEL, "{n}: {v:.3e} of its excursion");
-            }
-            assert!(e[7] < MODE3_TARGET, "eta_3: {:.3e} of its excursion", e[7]);
+            assert_targets(&e);
         }
     }
 }
 
-/// The exponential integrator's history (its Jacobian and previous point) is part of the saved
-/// state: a restored run continues bit for bit, and a restore into a fresh simulation gives the
-/// same continuation as the original.
+/// The recorded RK4 1e-5 s run with the duct dynamics (see the module doc): rows of every
+/// `RECORD_EVERY`-th communication point.
+fn dynamic_reference() -> Vec<Row> {
+    let text = std::fs::read_to_string(DYNAMIC_REFERENCE).expect("reference file");
+    text.lines()
+        .filter(|l| !l.starts_with('#'))
+        .map(|l| {
+            let v: Vec<f64> = l.split(' ').map(|t| t.parse().expect("number")).collect();
+            v[1..].try_into().expect("11 values after the time")
+        })
+        .collect()
+}
+
+/// `dynamic_propulsion = true` at the default 0.01 s step: RK4 there stops at 0.03 s (the duct's
+/// millisecond dynamics are beyond its stability limit); the exponential integrator meets the
+/// issue-11 accuracy rule against RK4 at 1e-5 s (measured: rigid body 1.7e-7 (h) to 2.0e-6 (Q),
+/// eta_3 3.5e-4 of the excursions).
 #[test]
-fn repeat_exponential_integrator_restores_bit_for_bit() {
-    use HypersonicVehicle::model::vehicle::Words;
-    let mut sc = default_scenario();
-    sc.integrator_method = 6;
+#[ignore = "release: 20 s of the default experiment; run with cargo test --release -- --ignored"]
+fn ref_dynamic_propulsion_at_the_default_step() {
+    let reference = dynamic_reference();
+    let r = run(6, H, true);
+    let e = errors(r.iter().step_by(RECORD_EVERY), &reference);
+    show("exponential, dynamic propulsion", &e, 11);
+    assert_targets(&e);
+    // The duct states themselves (no target in issue 11; measured 1.3e-4 to 1.8e-4 of their
+    // excursions, the largest just after the doublet's steps; this bound guards that level).
+    for (n, v) in NAMES.iter().zip(&e).skip(8) {
+        assert!(*v < 4e-4, "{n}: {v:.3e} of its excursion");
+    }
+}
+
+/// Recomputes the recorded dynamic-propulsion reference (2 million RK4 steps, minutes in
+/// release) and checks the file against it; `BLESS=1` writes the file instead.
+#[test]
+#[ignore = "very slow: 2 million RK4 steps; run with cargo test --release -- --ignored reference_file"]
+fn ref_dynamic_propulsion_reference_file_is_current() {
+    let r = run(4, 1e-5, true);
+    let rows: Vec<&Row> = r.iter().step_by(RECORD_EVERY).collect();
+    if std::env::var_os("BLESS").is_some() {
+        let mut text = String::from(
+            "# The default experiment with dynamic_propulsion = true, classical RK4 at integrator_step\n\
+             # 1e-5 s (tests/integrators.rs, ref_dynamic_propulsion_reference_file_is_current, BLESS=1).\n\
+             # time V gamma h alpha Q eta_1 eta_2 eta_3 rho_s mdot rho_s*Tt (SI, duct per m span)\n",
+        );
+        for (k, row) in rows.iter().enumerate() {
+            text.push_str(&format!("{:?}", (k * RECORD_EVERY) as f64 * H));
+            for v in row.iter() {
+                text.push_str(&format!(" {v:?}"));
+            }
+            text.push('\n');
+        }
+        std::fs::write(DYNAMIC_REFERENCE, text).expect("write reference");
+        return;
+    }
+    let recorded = dynamic_reference();
+    assert_eq!(recorded.len(), rows.len());
+    let e = errors(rows.into_iter(), &recorded);
+    // Equal up to round-off of another build (the reference's own error is far larger).
+    for (n, v) in NAMES.iter().zip(&e) {
+        assert!(
+            *v < 1e-9,
+            "{n}: the recorded reference is stale by {v:.3e} of its excursion"
+        );
+    }
+}
+
+/// Communication steps `from..to` with a held 0.2 deg elevator input.
+fn stepped(from: usize, to: usize, sim: &mut Simulation) {
     let inp = Inputs {
         delta_elevator: 0.2f64.to_radians(),
         ..Inputs::default()
     };
-    let mut a = Simulation::new(DEFAULT_VEHICLE_JSON, &sc, 0.0).expect("initialization");
-    for k in 0..50 {
-        a.do_step(k as f64 * H, H, &inp).expect("step");
+    for k in from..to {
+        sim.do_step(k as f64 * H, H, &inp).expect("step");
     }
-    let mut saved = Words::default();
-    a.save(&mut saved).expect("save");
-    let mut b = Simulation::new(DEFAULT_VEHICLE_JSON, &sc, 0.0).expect("initialization");
-    b.restore(&mut Words::reading(&saved.words), &inp)
-        .expect("restore");
-    for k in 50..80 {
-        a.do_step(k as f64 * H, H, &inp).expect("step");
-        b.do_step(k as f64 * H, H, &inp).expect("step");
+}
+
+/// The exponential integrator's history (its Jacobian and previous points) is part of the
+/// saved state: a restored run continues bit for bit, and a restore into a fresh simulation
+/// gives the same continuation as the original; with and without the duct dynamics.
+#[test]
+fn repeat_exponential_integrator_restores_bit_for_bit() {
+    let inp = Inputs {
+        delta_elevator: 0.2f64.to_radians(),
+        ..Inputs::default()
+    };
+    for dynamic in [false, true] {
+        let sc = scenario(6, H, dynamic);
+        let mut a = Simulation::new(DEFAULT_VEHICLE_JSON, &sc, 0.0).expect("initialization");
+        stepped(0, 50, &mut a);
+        let mut saved = Words::default();
+        a.save(&mut saved).expect("save");
+        let mut b = Simulation::new(DEFAULT_VEHICLE_JSON, &sc, 0.0).expect("initialization");
+        b.restore(&mut Words::reading(&saved.words), &inp)
+            .expect("restore");
+        stepped(50, 80, &mut a);
+        stepped(50, 80, &mut b);
+        assert_eq!(a.outputs(), b.outputs());
+        assert_eq!(a.state(), b.state());
     }
-    assert_eq!(a.outputs(), b.outputs());
+}
+
+/// Simulations with the exponential integrator on several threads are bit-identical to a
+/// serial run (the integrator keeps no shared state).
+#[test]
+fn repeat_exponential_integrator_is_bit_identical_on_threads() {
+    let sc = scenario(6, H, true);
+    let go = || {
+        let mut s = Simulation::new(DEFAULT_VEHICLE_JSON, &sc, 0.0).expect("initialization");
+        stepped(0, 60, &mut s);
+        s.state().to_vec()
+    };
+    let serial = go();
+    let parallel: Vec<Vec<f64>> = std::thread::scope(|scope| {
+        let hs: Vec<_> = (0..3).map(|_| scope.spawn(go)).collect();
+        hs.into_iter().map(|h| h.join().expect("thread")).collect()
+    });
+    for p in parallel {
+        assert_eq!(p, serial);
+    }
 }

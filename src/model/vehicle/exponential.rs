@@ -1,19 +1,28 @@
 //! Exponential time differencing (Cox and Matthews, J. Comput. Phys. 176, 2002) for the coupled
 //! vehicle: dx/dt = f(x) is split as L x + N(x) with L a Jacobian of f, and the linear part is
-//! integrated exactly through the matrix functions phi1(hL) = (e^hL - I)/(hL) and
-//! phi2(hL) = (e^hL - I - hL)/(hL)^2. The structural modes (and the millisecond duct volume of
-//! the dynamic engine) are stiff but nearly linear, so their stiffness sits in L and does not
-//! bound the step; the step is set by the accuracy of the slow, nonlinear rest.
+//! integrated exactly through the matrix functions phi_k(hL) (phi1(z) = (e^z - 1)/z,
+//! phi2(z) = (e^z - 1 - z)/z^2, phi3(z) = (e^z - 1 - z - z^2/2)/z^3). The structural modes and
+//! the millisecond duct volume of the dynamic engine are stiff but nearly linear, so their
+//! stiffness sits in L and does not bound the step; the step is set by the accuracy of the
+//! slow, nonlinear rest.
 //!
-//! * ETD2, the second-order multistep scheme, one evaluation per step:
-//!   `x+ = x + h phi1 f(x) + h phi2 [N(x) - N(x-)]` with `N(x) - N(x-) = f(x) - f(x-) - L (x - x-)`;
-//! * ETD2RK, its self-starting two-stage form, where there is no usable previous point (the
-//!   start, a changed input, a slow-model update, a changed step):
+//! The scheme is the exponential Adams method (Beylkin, Keiser and Vozovoi, J. Comput. Phys.
+//! 147, 1998; Hochbruck and Ostermann, Acta Numerica 19, 2010, sec. 2.5): N along the step is
+//! the polynomial through N at the present and the previous equally spaced points, integrated
+//! exactly against e^((h - s)L). With backward differences `dN = N0 - N1`, `ddN = N0 - 2 N1 + N2`
+//! (`N_k = f(x_k) - L x_k`), one evaluation per step:
+//!
+//! * ETD3, two previous points: `x+ = x + h [phi1 f(x) + phi2 (dN + ddN/2) + phi3 ddN]`;
+//! * ETD2, one previous point: `x+ = x + h [phi1 f(x) + phi2 dN]`;
+//! * ETD2RK, the self-starting two-stage form where there is no usable previous point (the
+//!   start, a changed input, a slow-model update, a changed step), two evaluations:
 //!   `a = x + h phi1 f(x)`, `x+ = a + h phi2 [f(a) - f(x) - L (a - x)]`.
 //!
-//! Both are exact for linear f and of order 2 for any L; L is the finite-difference Jacobian at
-//! the point where it was last refreshed: at the start, after the modes were re-solved, and when
-//! the flight condition has drifted (airspeed by 1 %, altitude by 500 m) since.
+//! All are exact for linear f; ETD3 is of order 3, the others of order 2, for any L. L is the
+//! finite-difference Jacobian at the point where it was last refreshed: at the start, after the
+//! modes were re-solved, and when the flight condition has drifted (airspeed by 1 %, altitude
+//! by 500 m) since. A discontinuity of f (an input, the TPS update) must end the history: a
+//! difference across it would enter as an O(h) error.
 
 use crate::model::dynamics::rigid_index;
 use crate::model::error::{ModelError, ModelResult};
@@ -23,6 +32,9 @@ use nalgebra::DMatrix;
 pub const REFRESH_AIRSPEED_REL: f64 = 0.01;
 /// Altitude change (m) after which L is refreshed.
 pub const REFRESH_ALTITUDE_M: f64 = 500.0;
+/// Steps closer than this fraction are the same step (the difference is round-off of the
+/// communication times; the state moves by the derivative times this fraction of a step).
+pub const STEP_REL_TOL: f64 = 1e-12;
 /// Finite-difference perturbation of entry j of the Jacobian: this fraction of max(|x_j|,
 /// JACOBIAN_FLOOR) (central differences: truncation O(delta^2), round-off O(eps/delta)).
 const JACOBIAN_REL_STEP: f64 = 1e-6;
@@ -42,6 +54,10 @@ pub struct EtdState {
     pub x_prev: Vec<f64>,
     pub f_prev: Vec<f64>,
     pub h_prev: f64,
+    /// The point before the previous one, one step `h_prev` earlier (empty when there is none
+    /// usable).
+    pub x_prev2: Vec<f64>,
+    pub f_prev2: Vec<f64>,
 }
 
 /// phi1(hL) and phi2(hL) for one step size and one L (derived from the state, so not saved).
@@ -51,10 +67,12 @@ pub struct PhiCache {
     l: Vec<f64>,
     phi1: Vec<f64>,
     phi2: Vec<f64>,
+    phi3: Vec<f64>,
     /// Scratch vectors of one step.
     a: Vec<f64>,
     fa: Vec<f64>,
     d: Vec<f64>,
+    d2: Vec<f64>,
     xp: Vec<f64>,
     fp: Vec<f64>,
 }
@@ -69,7 +87,46 @@ impl EtdState {
     pub fn forget_history(&mut self) {
         self.x_prev.clear();
         self.f_prev.clear();
+        self.x_prev2.clear();
+        self.f_prev2.clear();
         self.h_prev = 0.0;
+    }
+
+    /// The step to take for a requested step `h`: the previous step when `h` differs from it
+    /// by round-off only (communication points summed in floating point), so that the history
+    /// and the cached matrix functions stay usable.
+    pub fn step_for(&self, h: f64) -> f64 {
+        if (h - self.h_prev).abs() <= STEP_REL_TOL * h {
+            self.h_prev
+        } else {
+            h
+        }
+    }
+
+    /// How many previous points at the spacing `h` a step from a state of length `n` can use.
+    fn usable_history(&self, h: f64, n: usize) -> usize {
+        if self.h_prev != h || self.x_prev.len() != n || self.f_prev.len() != n {
+            0
+        } else if self.x_prev2.len() != n || self.f_prev2.len() != n {
+            1
+        } else {
+            2
+        }
+    }
+
+    /// Shifts the history by one step: `x` (with `fx`) becomes the previous point.
+    fn push_history(&mut self, x: &[f64], fx: &[f64], h: f64) {
+        std::mem::swap(&mut self.x_prev, &mut self.x_prev2);
+        std::mem::swap(&mut self.f_prev, &mut self.f_prev2);
+        if self.h_prev != h {
+            self.x_prev2.clear();
+            self.f_prev2.clear();
+        }
+        self.x_prev.clear();
+        self.x_prev.extend_from_slice(x);
+        self.f_prev.clear();
+        self.f_prev.extend_from_slice(fx);
+        self.h_prev = h;
     }
 
     fn needs_refresh(&self, x: &[f64]) -> bool {
@@ -122,31 +179,38 @@ impl EtdState {
 }
 
 impl PhiCache {
-    /// phi1(hL), phi2(hL) from the exponential of [[hL, I, 0], [0, 0, I], [0, 0, 0]], whose
-    /// first block row is [e^hL, phi1(hL), phi2(hL)] (Higham, Functions of Matrices, 2008,
-    /// sec. 10.7.4).
+    /// phi1(hL), phi2(hL), phi3(hL) from the exponential of the block matrix
+    /// [[hL, I, 0, 0], [0, 0, I, 0], [0, 0, 0, I], [0, 0, 0, 0]], whose first block row is
+    /// [e^hL, phi1(hL), phi2(hL), phi3(hL)] (Higham, Functions of Matrices, 2008, sec. 10.7.4).
     fn ensure(&mut self, h: f64, l: &[f64], n: usize) -> ModelResult<()> {
         if self.h == h && self.l == l && self.phi1.len() == n * n {
             return Ok(());
         }
-        let mut m = DMatrix::<f64>::zeros(3 * n, 3 * n);
+        let mut m = DMatrix::<f64>::zeros(4 * n, 4 * n);
         for i in 0..n {
             for j in 0..n {
                 m[(i, j)] = h * l[i * n + j];
             }
-            m[(i, n + i)] = 1.0;
-            m[(n + i, 2 * n + i)] = 1.0;
-        }
-        let e = m.exp();
-        self.phi1.resize(n * n, 0.0);
-        self.phi2.resize(n * n, 0.0);
-        for i in 0..n {
-            for j in 0..n {
-                self.phi1[i * n + j] = e[(i, n + j)];
-                self.phi2[i * n + j] = e[(i, 2 * n + j)];
+            for b in 0..3 {
+                m[(b * n + i, (b + 1) * n + i)] = 1.0;
             }
         }
-        if self.phi1.iter().chain(&self.phi2).any(|v| !v.is_finite()) {
+        let e = m.exp();
+        for (b, phi) in [&mut self.phi1, &mut self.phi2, &mut self.phi3]
+            .into_iter()
+            .enumerate()
+        {
+            phi.resize(n * n, 0.0);
+            for i in 0..n {
+                for j in 0..n {
+                    phi[i * n + j] = e[(i, (b + 1) * n + j)];
+                }
+            }
+        }
+        if [&self.phi1, &self.phi2, &self.phi3]
+            .iter()
+            .any(|p| p.iter().any(|v| !v.is_finite()))
+        {
             return Err(ModelError::NoConvergence(
                 "exponential integrator: phi functions of the Jacobian are not finite".into(),
             ));
@@ -158,33 +222,40 @@ impl PhiCache {
     }
 }
 
-/// out = a + h (P u) (+ h (Q w) when given), P and Q row-major n x n.
-fn combine(out: &mut [f64], a: &[f64], h: f64, p: &[f64], u: &[f64], q: Option<(&[f64], &[f64])>) {
+/// out = a + h sum_k (P_k u_k), each P_k row-major n x n.
+fn combine(out: &mut [f64], a: &[f64], h: f64, terms: &[(&[f64], &[f64])]) {
     let n = a.len();
     for i in 0..n {
-        let row = &p[i * n..(i + 1) * n];
-        let mut s: f64 = row.iter().zip(u).map(|(r, v)| r * v).sum();
-        if let Some((q, w)) = q {
-            let qrow = &q[i * n..(i + 1) * n];
-            s += qrow.iter().zip(w).map(|(r, v)| r * v).sum::<f64>();
-        }
+        let s: f64 = terms
+            .iter()
+            .map(|(p, u)| {
+                let row = &p[i * n..(i + 1) * n];
+                row.iter().zip(*u).map(|(r, v)| r * v).sum::<f64>()
+            })
+            .sum();
         out[i] = a[i] + h * s;
     }
 }
 
-/// d = f1 - f0 - L (x1 - x0): the change of the nonlinear rest N between two points.
-fn nonlinear_change(d: &mut [f64], l: &[f64], f1: &[f64], f0: &[f64], x1: &[f64], x0: &[f64]) {
+/// d = sum_k c_k (f_k - L x_k): a combination of values of the nonlinear rest N = f - L x
+/// (the coefficients sum to zero, so the reference point of L drops out).
+fn nonlinear_combination(d: &mut [f64], l: &[f64], points: &[(f64, &[f64], &[f64])]) {
     let n = d.len();
     for i in 0..n {
         let row = &l[i * n..(i + 1) * n];
-        let lx: f64 = (0..n).map(|j| row[j] * (x1[j] - x0[j])).sum();
-        d[i] = f1[i] - f0[i] - lx;
+        d[i] = points
+            .iter()
+            .map(|(c, x, f)| {
+                let lx: f64 = row.iter().zip(*x).map(|(r, v)| r * v).sum();
+                c * (f[i] - lx)
+            })
+            .sum();
     }
 }
 
 /// One step of length `h` from `x` (with `fx` = f(x)) into `x_new`; uses and updates the
-/// previous point of `st`. `f` is evaluated once (ETD2) or twice (ETD2RK, one of them in the
-/// caller's next step).
+/// previous points of `st`. `f` is evaluated once (ETD2, ETD3) or twice (ETD2RK, one of them
+/// in the caller's next step).
 pub fn step(
     st: &mut EtdState,
     cache: &mut PhiCache,
@@ -202,27 +273,36 @@ pub fn step(
     let PhiCache {
         phi1,
         phi2,
+        phi3,
         a,
         fa,
         d,
+        d2,
         ..
     } = cache;
     a.resize(n, 0.0);
     fa.resize(n, 0.0);
     d.resize(n, 0.0);
-    if st.h_prev == h && st.x_prev.len() == n && st.f_prev.len() == n {
-        nonlinear_change(d, &st.l, fx, &st.f_prev, x, &st.x_prev);
-        combine(x_new, x, h, phi1, fx, Some((phi2, d)));
-    } else {
-        combine(a, x, h, phi1, fx, None);
-        f(a, fa)?;
-        nonlinear_change(d, &st.l, fa, fx, a, x);
-        combine(x_new, a, h, phi2, d, None);
+    d2.resize(n, 0.0);
+    let (x1, f1, x2, f2) = (&st.x_prev, &st.f_prev, &st.x_prev2, &st.f_prev2);
+    match st.usable_history(h, n) {
+        2 => {
+            // d = grad N + grad^2 N / 2, d2 = grad^2 N (backward differences at x)
+            nonlinear_combination(d, &st.l, &[(1.5, x, fx), (-2.0, x1, f1), (0.5, x2, f2)]);
+            nonlinear_combination(d2, &st.l, &[(1.0, x, fx), (-2.0, x1, f1), (1.0, x2, f2)]);
+            combine(x_new, x, h, &[(phi1, fx), (phi2, d), (phi3, d2)]);
+        }
+        1 => {
+            nonlinear_combination(d, &st.l, &[(1.0, x, fx), (-1.0, x1, f1)]);
+            combine(x_new, x, h, &[(phi1, fx), (phi2, d)]);
+        }
+        _ => {
+            combine(a, x, h, &[(phi1, fx)]);
+            f(a, fa)?;
+            nonlinear_combination(d, &st.l, &[(1.0, a, fa), (-1.0, x, fx)]);
+            combine(x_new, a, h, &[(phi2, d)]);
+        }
     }
-    st.x_prev.clear();
-    st.x_prev.extend_from_slice(x);
-    st.f_prev.clear();
-    st.f_prev.extend_from_slice(fx);
-    st.h_prev = h;
+    st.push_history(x, fx, h);
     Ok(())
 }

@@ -176,7 +176,7 @@ fn exponential_steps(
 ) -> Result<(), StepFailure> {
     let t_a = s.t_s;
     let n = substeps(t_b - t_a, h_max);
-    let hs = (t_b - t_a) / n as f64;
+    let hs = s.etd.step_for((t_b - t_a) / n as f64);
     let len = s.x.len();
     work.fx.resize(len, 0.0);
     work.trial.resize(len, 0.0);

@@ -23,16 +23,16 @@ pub enum Integrator {
     /// Error-controlled Dormand-Prince 5(4) with this tolerance (relative, and absolute in SI
     /// units), steps no longer than `Options::step_s` (code 5).
     DormandPrince45 { tolerance: f64 },
-    /// Exponential time differencing of order 2 (ETD2 / ETD2RK, [`super::exponential`]): the
-    /// linear part of a Jacobian integrated exactly, equal steps of at most `Options::step_s`
-    /// (code 6).
+    /// Exponential time differencing (exponential Adams of order 3, started by ETD2RK,
+    /// [`super::exponential`]): the linear part of a Jacobian integrated exactly, equal steps
+    /// of at most `Options::step_s` (code 6).
     Exponential,
 }
 
 impl Integrator {
     /// The FMU codes of `integrator_method`, with their meaning (for messages and docs).
     pub const CODES: &'static str =
-        "2 (midpoint), 4 (classical Runge-Kutta) or 5 (Dormand-Prince 5(4))";
+        "2 (midpoint), 4 (classical Runge-Kutta), 5 (Dormand-Prince 5(4)) or 6 (exponential)";
 
     /// The method of FMU code `code` (the tolerance, checked whatever the code, is used by code
     /// 5 only).

@@ -364,6 +364,9 @@ impl Simulation {
             };
             if self.state.models.next_thermal_t(dt_thermal) <= seg_end + tol {
                 self.thermal_update(inputs).map_err(at)?;
+                // f changed with the wall temperatures: a multistep difference across the
+                // update would carry the jump as an O(h) error.
+                self.state.fast.etd.forget_history();
             }
             if self.state.models.next_structure_t(dt_structure) <= seg_end + tol {
                 let (plant, fast) = (&self.vehicle.plant, &mut self.state.fast);
@@ -374,6 +377,7 @@ impl Simulation {
                     .map_err(at)?;
                 if self.state.models.modes_time_s != solved_at {
                     fast.etd.invalidate(); // the modes changed under the linear part
+                    fast.etd.forget_history();
                 }
             }
             if seg_end == t_end {
