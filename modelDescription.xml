@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HypersonicVehicle" guid="{d601b408-655b-e3ac-5b8a-11b5e7d20b8b}" description="Flexible air-breathing hypersonic vehicle (AFRL generic scramjet vehicle): first-principles longitudinal flight dynamics with shock-expansion and piston-theory aerodynamics, a quasi-1D scramjet, an assumed-modes beam and three-layer TPS heat transfer. Two-dimensional: forces, masses and inertias are per metre of span." author="HypersonicVehicle developers" version="0.1.0" generationTool="hand-maintained modelDescription.xml" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HypersonicVehicle" guid="{e784947d-958c-49b1-8b2b-2508e8d8b453}" description="Flexible air-breathing hypersonic vehicle (AFRL generic scramjet vehicle): first-principles longitudinal flight dynamics with shock-expansion and piston-theory aerodynamics, a quasi-1D scramjet, an assumed-modes beam and three-layer TPS heat transfer. Two-dimensional: forces, masses and inertias are per metre of span." author="HypersonicVehicle developers" version="0.1.0" generationTool="hand-maintained modelDescription.xml" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HypersonicVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -111,7 +111,7 @@
     <!-- 10 --><ScalarVariable name="integrator_step" valueReference="8" description="Internal fixed step of the Runge-Kutta integrator (upper bound: sub-steps land on every communication point)" causality="parameter" variability="fixed">
       <Real unit="s" start="0.01"/>
     </ScalarVariable>
-    <!-- 11 --><ScalarVariable name="integrator_method" valueReference="0" description="Integrator: 2 = explicit midpoint, 4 = classical Runge-Kutta (both fixed step), 5 = error-controlled Dormand-Prince 5(4) with steps no longer than integrator_step, 6 = exponential (ETD2: the stiff linear part of a Jacobian integrated exactly; fixed step)" causality="parameter" variability="fixed">
+    <!-- 11 --><ScalarVariable name="integrator_method" valueReference="0" description="Integrator: 2 = explicit midpoint, 4 = classical Runge-Kutta (both fixed step), 5 = error-controlled Dormand-Prince 5(4) with steps no longer than integrator_step, 6 = exponential (third-order exponential Adams: the stiff linear part of a Jacobian integrated exactly; fixed step; runs dynamic_propulsion at the default step)" causality="parameter" variability="fixed">
       <Integer start="4"/>
     </ScalarVariable>
     <!-- 12 --><ScalarVariable name="integrator_tolerance" valueReference="9" description="Relative (and, in SI units, absolute) tolerance of the error-controlled integrator (integrator_method = 5)" causality="parameter" variability="fixed">
