@@ -28,6 +28,8 @@ use crate::model::dynamics::rigid_index;
 use crate::model::error::{ModelError, ModelResult};
 use nalgebra::DMatrix;
 
+mod phi;
+
 /// Relative airspeed change after which L is refreshed.
 pub const REFRESH_AIRSPEED_REL: f64 = 0.01;
 /// Altitude change (m) after which L is refreshed.
@@ -179,31 +181,22 @@ impl EtdState {
 }
 
 impl PhiCache {
-    /// phi1(hL), phi2(hL), phi3(hL) from the exponential of the block matrix
-    /// [[hL, I, 0, 0], [0, 0, I, 0], [0, 0, 0, I], [0, 0, 0, 0]], whose first block row is
-    /// [e^hL, phi1(hL), phi2(hL), phi3(hL)] (Higham, Functions of Matrices, 2008, sec. 10.7.4).
+    /// phi1(hL), phi2(hL), phi3(hL) ([`phi::phi_functions`]).
     fn ensure(&mut self, h: f64, l: &[f64], n: usize) -> ModelResult<()> {
         if self.h == h && self.l == l && self.phi1.len() == n * n {
             return Ok(());
         }
-        let mut m = DMatrix::<f64>::zeros(4 * n, 4 * n);
-        for i in 0..n {
-            for j in 0..n {
-                m[(i, j)] = h * l[i * n + j];
-            }
-            for b in 0..3 {
-                m[(b * n + i, (b + 1) * n + i)] = 1.0;
-            }
-        }
-        let e = m.exp();
-        for (b, phi) in [&mut self.phi1, &mut self.phi2, &mut self.phi3]
-            .into_iter()
-            .enumerate()
-        {
+        let hl = DMatrix::<f64>::from_fn(n, n, |i, j| h * l[i * n + j]);
+        let [_, p1, p2, p3] = phi::phi_functions(&hl);
+        for (phi, p) in [
+            (&mut self.phi1, p1),
+            (&mut self.phi2, p2),
+            (&mut self.phi3, p3),
+        ] {
             phi.resize(n * n, 0.0);
             for i in 0..n {
                 for j in 0..n {
-                    phi[i * n + j] = e[(i, (b + 1) * n + j)];
+                    phi[i * n + j] = p[(i, j)];
                 }
             }
         }

@@ -1,0 +1,125 @@
+//! The matrix functions of exponential integrators, phi_0(A) = e^A and
+//! phi_k(A) = sum_j A^j / (j + k)!, for k = 1..3, by scaling and modified squaring (Skaflestad
+//! and Wright, Appl. Numer. Math. 59, 2009): a Taylor polynomial at A / 2^s, where the norm is
+//! at most 1/2, then s doublings
+//!
+//! `phi_k(2X) = 2^-k [e^X phi_k(X) + sum_{j=1..k} phi_j(X) / (k - j)!]`.
+//!
+//! Everything is n x n: four matrix products per doubling, against the exponential of a
+//! 4n x 4n block matrix (Higham, Functions of Matrices, 2008, sec. 10.7.4) that costs about 60
+//! times more at n = 15.
+
+use nalgebra::DMatrix;
+
+/// Largest 1-norm of the scaled matrix.
+const SCALED_NORM: f64 = 0.5;
+/// Degree of the Taylor polynomial of phi_3 at the scaled matrix: the first neglected term is
+/// below 0.5^15 / 18! = 4.8e-21 relative to the leading 1/3! (so below round-off).
+const TAYLOR_DEGREE: usize = 14;
+
+/// [e^A, phi_1(A), phi_2(A), phi_3(A)] (all NaN when A is not finite).
+pub fn phi_functions(a: &DMatrix<f64>) -> [DMatrix<f64>; 4] {
+    let n = a.nrows();
+    let norm = (0..n)
+        .map(|j| a.column(j).iter().map(|v| v.abs()).sum::<f64>())
+        .fold(0.0, f64::max);
+    if !norm.is_finite() {
+        return std::array::from_fn(|_| DMatrix::from_element(n, n, f64::NAN));
+    }
+    let s = if norm > SCALED_NORM {
+        (norm / SCALED_NORM).log2().ceil() as i32
+    } else {
+        0
+    };
+    let x = a * 0.5f64.powi(s);
+    let id = DMatrix::<f64>::identity(n, n);
+    // Horner for phi_3, then phi_k = I / k! + X phi_{k+1} down to phi_0 = e^X.
+    let inv_fact = |k: usize| 1.0 / (1..=k).map(|i| i as f64).product::<f64>();
+    let mut p3 = &id * inv_fact(TAYLOR_DEGREE + 3);
+    for j in (0..TAYLOR_DEGREE).rev() {
+        p3 = &x * p3 + &id * inv_fact(j + 3);
+    }
+    let mut p2 = &x * &p3 + &id * 0.5;
+    let mut p1 = &x * &p2 + &id;
+    let mut e = &x * &p1 + &id;
+    for _ in 0..s {
+        let n3 = (&e * &p3 + &p1 * 0.5 + &p2 + &p3) * 0.125;
+        let n2 = (&e * &p2 + &p1 + &p2) * 0.25;
+        let n1 = (&e * &p1 + &p1) * 0.5;
+        e = &e * &e;
+        (p1, p2, p3) = (n1, n2, n3);
+    }
+    [e, p1, p2, p3]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The scalar functions in closed form (z away from 0, where they lose no digits).
+    fn closed(z: f64) -> [f64; 4] {
+        let e = z.exp();
+        [
+            e,
+            (e - 1.0) / z,
+            (e - 1.0 - z) / (z * z),
+            (e - 1.0 - z - z * z / 2.0) / (z * z * z),
+        ]
+    }
+
+    /// 1 x 1 against the closed forms, from the decaying stiff range to growth (relative 1e-12:
+    /// round-off of the doublings, about s * 1e-16 with s up to 10, and of the closed forms).
+    #[test]
+    fn analytic_scalar_functions() {
+        for z in [-300.0, -20.0, -1.5, 0.7, 3.0] {
+            let got = phi_functions(&DMatrix::from_element(1, 1, z));
+            for (k, want) in closed(z).iter().enumerate() {
+                assert!(got[k].nrows() == 1);
+                let g = got[k][(0, 0)];
+                assert!(
+                    ((g - want) / want).abs() < 1e-12,
+                    "phi_{k}({z}) = {g}, closed form {want}"
+                );
+            }
+        }
+    }
+
+    /// A non-normal matrix with a stiff block: the first block row of the exponential of the
+    /// 4n x 4n block matrix [[A, I, 0, 0], [0, 0, I, 0], [0, 0, 0, I], 0] (nalgebra's Pade
+    /// scaling and squaring) is [e^A, phi_1, phi_2, phi_3]; agreement to 1e-11 of the largest
+    /// entry (two independent evaluations, each to round-off times the condition).
+    #[test]
+    fn analytic_block_exponential_agrees() {
+        let n = 5;
+        let bad = phi_functions(&DMatrix::from_element(2, 2, f64::INFINITY));
+        assert!(bad.iter().all(|p| p.iter().all(|v| v.is_nan())));
+        let mut a = DMatrix::<f64>::zeros(n, n);
+        for i in 0..n {
+            for j in 0..n {
+                a[(i, j)] = ((i * 7 + j * 3) % 11) as f64 * 0.3 - 1.5;
+            }
+        }
+        a[(4, 4)] = -80.0; // a millisecond state at a 10 ms step
+        a[(3, 4)] = 40.0;
+        let mut m = DMatrix::<f64>::zeros(4 * n, 4 * n);
+        for i in 0..n {
+            for j in 0..n {
+                m[(i, j)] = a[(i, j)];
+            }
+            for b in 0..3 {
+                m[(b * n + i, (b + 1) * n + i)] = 1.0;
+            }
+        }
+        let block = m.exp();
+        let got = phi_functions(&a);
+        for (k, g) in got.iter().enumerate() {
+            let want = block.view((0, k * n), (n, n));
+            let scale = want.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+            let diff = (g - want).iter().fold(0.0f64, |s, v| s.max(v.abs()));
+            assert!(
+                diff < 1e-11 * scale,
+                "phi_{k}: difference {diff:e} of {scale:e}"
+            );
+        }
+    }
+}
