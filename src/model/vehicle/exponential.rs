@@ -75,6 +75,7 @@ pub struct PhiCache {
     fa: Vec<f64>,
     d: Vec<f64>,
     d2: Vec<f64>,
+    dxc: Vec<f64>,
     xp: Vec<f64>,
     fp: Vec<f64>,
 }
@@ -231,18 +232,22 @@ fn combine(out: &mut [f64], a: &[f64], h: f64, terms: &[(&[f64], &[f64])]) {
 }
 
 /// d = sum_k c_k (f_k - L x_k): a combination of values of the nonlinear rest N = f - L x
-/// (the coefficients sum to zero, so the reference point of L drops out).
-fn nonlinear_combination(d: &mut [f64], l: &[f64], points: &[(f64, &[f64], &[f64])]) {
+/// (the coefficients sum to zero, so the reference point of L drops out), as
+/// `sum c_k f_k - L sum c_k x_k` (one product with L; `dx` is scratch).
+fn nonlinear_combination(
+    d: &mut [f64],
+    dx: &mut [f64],
+    l: &[f64],
+    points: &[(f64, &[f64], &[f64])],
+) {
     let n = d.len();
     for i in 0..n {
+        dx[i] = points.iter().map(|(c, x, _)| c * x[i]).sum();
+        d[i] = points.iter().map(|(c, _, f)| c * f[i]).sum();
+    }
+    for (i, di) in d.iter_mut().enumerate() {
         let row = &l[i * n..(i + 1) * n];
-        d[i] = points
-            .iter()
-            .map(|(c, x, f)| {
-                let lx: f64 = row.iter().zip(*x).map(|(r, v)| r * v).sum();
-                c * (f[i] - lx)
-            })
-            .sum();
+        *di -= row.iter().zip(&*dx).map(|(r, v)| r * v).sum::<f64>();
     }
 }
 
@@ -271,28 +276,40 @@ pub fn step(
         fa,
         d,
         d2,
+        dxc,
         ..
     } = cache;
     a.resize(n, 0.0);
     fa.resize(n, 0.0);
     d.resize(n, 0.0);
     d2.resize(n, 0.0);
+    dxc.resize(n, 0.0);
     let (x1, f1, x2, f2) = (&st.x_prev, &st.f_prev, &st.x_prev2, &st.f_prev2);
     match st.usable_history(h, n) {
         2 => {
             // d = grad N + grad^2 N / 2, d2 = grad^2 N (backward differences at x)
-            nonlinear_combination(d, &st.l, &[(1.5, x, fx), (-2.0, x1, f1), (0.5, x2, f2)]);
-            nonlinear_combination(d2, &st.l, &[(1.0, x, fx), (-2.0, x1, f1), (1.0, x2, f2)]);
+            nonlinear_combination(
+                d,
+                dxc,
+                &st.l,
+                &[(1.5, x, fx), (-2.0, x1, f1), (0.5, x2, f2)],
+            );
+            nonlinear_combination(
+                d2,
+                dxc,
+                &st.l,
+                &[(1.0, x, fx), (-2.0, x1, f1), (1.0, x2, f2)],
+            );
             combine(x_new, x, h, &[(phi1, fx), (phi2, d), (phi3, d2)]);
         }
         1 => {
-            nonlinear_combination(d, &st.l, &[(1.0, x, fx), (-1.0, x1, f1)]);
+            nonlinear_combination(d, dxc, &st.l, &[(1.0, x, fx), (-1.0, x1, f1)]);
             combine(x_new, x, h, &[(phi1, fx), (phi2, d)]);
         }
         _ => {
             combine(a, x, h, &[(phi1, fx)]);
             f(a, fa)?;
-            nonlinear_combination(d, &st.l, &[(1.0, a, fa), (-1.0, x, fx)]);
+            nonlinear_combination(d, dxc, &st.l, &[(1.0, a, fa), (-1.0, x, fx)]);
             combine(x_new, a, h, &[(phi2, d)]);
         }
     }
