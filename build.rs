@@ -501,6 +501,22 @@ fn generate_records(xml: &str) -> Result<String, String> {
         "Debug, Clone, Copy, PartialEq, Default",
         &of(&|v| v.causality == "input"),
     )?);
+    let inputs = of(&|v| v.causality == "input");
+    if let Some(v) = inputs.iter().find(|v| v.ty != "Real") {
+        return Err(format!(
+            "input {} is not a Real (the Inputs record holds f64s)",
+            v.name
+        ));
+    }
+    s.push_str(&format!(
+        "impl Inputs {{\n    /// The number of inputs.\n    pub const COUNT: usize = {};\n    /// The inputs in declaration order.\n    pub fn values(&self) -> [f64; {0}] {{\n        [{}]\n    }}\n}}\n",
+        inputs.len(),
+        inputs
+            .iter()
+            .map(|v| format!("self.{}", v.name))
+            .collect::<Vec<_>>()
+            .join(", ")
+    ));
     s.push_str(&render_record(
         "Outputs",
         "/// Outputs and calculated parameters: the FMU variables, same names and units.\n",

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HypersonicVehicle" guid="{7fe7d142-0a0c-f9b4-0054-4f3d5aa74b3b}" description="Flexible air-breathing hypersonic vehicle (AFRL generic scramjet vehicle): first-principles longitudinal flight dynamics with shock-expansion and piston-theory aerodynamics, a quasi-1D scramjet, an assumed-modes beam and three-layer TPS heat transfer. Two-dimensional: forces, masses and inertias are per metre of span." author="HypersonicVehicle developers" version="0.1.0" generationTool="hand-maintained modelDescription.xml" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HypersonicVehicle" guid="{9b9eee2d-7170-7552-bd2a-6a89c13f5367}" description="Flexible air-breathing hypersonic vehicle (AFRL generic scramjet vehicle): first-principles longitudinal flight dynamics with shock-expansion and piston-theory aerodynamics, a quasi-1D scramjet, an assumed-modes beam and three-layer TPS heat transfer. Two-dimensional: forces, masses and inertias are per metre of span." author="HypersonicVehicle developers" version="0.1.0" generationTool="hand-maintained modelDescription.xml" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HypersonicVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -112,7 +112,7 @@
       <Real unit="s" start="0.01"/>
     </ScalarVariable>
     <!-- 11 --><ScalarVariable name="integrator_method" valueReference="0" description="Integrator: 2 = explicit midpoint, 4 = classical Runge-Kutta (both fixed step), 5 = error-controlled Dormand-Prince 5(4) with steps no longer than integrator_step, 6 = exponential (third-order exponential Adams: the stiff linear part of a Jacobian integrated exactly; fixed step; runs dynamic_propulsion at the default step)" causality="parameter" variability="fixed">
-      <Integer start="4"/>
+      <Integer start="6"/>
     </ScalarVariable>
     <!-- 12 --><ScalarVariable name="integrator_tolerance" valueReference="9" description="Relative (and, in SI units, absolute) tolerance of the error-controlled integrator (integrator_method = 5)" causality="parameter" variability="fixed">
       <Real start="1e-6"/>

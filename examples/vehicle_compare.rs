@@ -78,7 +78,10 @@ fn main() {
     );
     let a = DMatrix::from_row_slice(n, n, &lin.a);
     let all = poles(&a);
-    let rigid: Vec<usize> = ["V", "gamma", "h", "alpha", "Q"].iter().map(|s| idx(s)).collect();
+    let rigid: Vec<usize> = ["V", "gamma", "h", "alpha", "Q"]
+        .iter()
+        .map(|s| idx(s))
+        .collect();
     let frozen = DMatrix::from_fn(5, 5, |i, j| a[(rigid[i], rigid[j])]);
     let frozen_poles = poles(&frozen);
     let shown = |p: &[Complex<f64>]| {

@@ -213,6 +213,7 @@ impl Simulation {
                 },
                 models,
                 warned: 0,
+                step_inputs: Vec::with_capacity(Inputs::COUNT),
             },
             slow,
             ws: Workspace::default(),
@@ -392,6 +393,20 @@ impl Simulation {
 
     /// Integrates the fast state to `t_b` with the inputs held.
     fn integrate(&mut self, t_b: f64, inputs: &Inputs) -> Result<(), StepFailure> {
+        let values = inputs.values();
+        let same = |a: &[f64]| {
+            a.iter()
+                .zip(&values)
+                .all(|(x, y)| x.to_bits() == y.to_bits())
+        };
+        let held = &mut self.state.step_inputs;
+        if held.len() != values.len() || !same(held) {
+            // f jumps with the inputs: the multistep history ends here (a cached first stage
+            // from reading outputs after the change is the same evaluation, and stays usable).
+            self.state.fast.etd.forget_history();
+            held.clear();
+            held.extend_from_slice(&values);
+        }
         let cached = self.ws.first_inputs.take() == Some(*inputs);
         let first = cached.then_some(self.ws.first_dx.as_slice());
         let rhs = rhs!(self, inputs);

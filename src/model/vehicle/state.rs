@@ -7,7 +7,7 @@ use super::integrator::FastState;
 
 /// Version of the field list below; the FMU state format carries it. Bump it whenever
 /// [`DynamicState::fields`] changes.
-pub const STATE_FIELDS_VERSION: u64 = 7;
+pub const STATE_FIELDS_VERSION: u64 = 8;
 
 /// Everything that evolves in time; the rest of the simulation is fixed once it is built or
 /// derived from this (the eigen-solution is re-solved from `models` on restore).
@@ -17,6 +17,10 @@ pub struct DynamicState {
     pub models: SlowModels,
     /// Saturation flags already warned about (a held saturation is logged once).
     pub warned: u64,
+    /// The inputs of the last step ([`super::Inputs::values`]; empty before the first): a step
+    /// with other inputs ends the exponential integrator's history (f jumps with them),
+    /// whether or not the importer read outputs in between.
+    pub step_inputs: Vec<f64>,
 }
 
 /// A sink or source of state fields: a writer records each value, a reader overwrites it.
@@ -61,6 +65,14 @@ impl DynamicState {
         io.u64(&mut m.thermal_k)?;
         io.u64(&mut m.structure_k)?;
         io.u64(&mut self.warned)?;
+        io.f64s(&mut self.step_inputs)?;
+        if !(self.step_inputs.is_empty() || self.step_inputs.len() == super::Inputs::COUNT) {
+            return Err(format!(
+                "saved state holds {} step inputs, this FMU has {}",
+                self.step_inputs.len(),
+                super::Inputs::COUNT
+            ));
+        }
         io.f64(&mut m.modes_fuel_kg_m)?;
         io.f64(&mut m.modes_time_s)?;
         io.f64s(&mut m.modes_temps_k)?;
