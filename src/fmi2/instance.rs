@@ -70,6 +70,9 @@ pub struct Instance {
     last_status: fmi2Status,
     /// Strings handed out by fmi2GetString stay alive until the next call.
     string_cache: Vec<CString>,
+    /// The Real values before a doStep (restored when an output became non-finite): a buffer
+    /// kept so that doStep does not allocate.
+    reals_before: Vec<f64>,
 }
 
 pub const INSTANCE_MAGIC: u64 = 0x4856_5f46_4d55_3230; // "HV_FMU20"
@@ -95,6 +98,7 @@ impl Instance {
             terminated_flag: false,
             last_status: fmi2OK,
             string_cache: Vec::new(),
+            reals_before: Vec::new(),
         }
     }
 
@@ -598,12 +602,12 @@ impl Instance {
         }
         let mut result = sim.do_step(t_c, h, &inputs);
         self.changed_inputs = 0;
-        let before = self.values.reals.clone();
+        self.reals_before.clone_from(&self.values.reals);
         self.flush_events();
         self.copy_outputs();
         if let (Ok(()), Some(name)) = (&result, Self::non_finite_real(&self.values.reals)) {
             // The outputs stay those of t_c, the last time they were all finite.
-            self.values.reals = before;
+            self.values.reals.clone_from(&self.reals_before);
             result = Err(crate::model::vehicle::StepFailure {
                 t_last_good_s: t_c,
                 error: crate::model::error::ModelError::Envelope(format!(

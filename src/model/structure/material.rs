@@ -84,6 +84,38 @@ impl TemperatureProfile {
     /// From stations (m aft of the nose, strictly increasing, finite) and temperatures (K,
     /// finite, > 0) of the same, non-zero length.
     pub fn new(stations_m: Vec<f64>, t_k: Vec<f64>) -> ModelResult<Self> {
+        Self::check(&stations_m, &t_k)?;
+        Ok(TemperatureProfile { stations_m, t_k })
+    }
+
+    /// Replaces stations and temperatures in place (no allocation within the capacity), with
+    /// the checks of [`TemperatureProfile::new`]; on an error the profile is left invalid.
+    pub fn assign(
+        &mut self,
+        stations_m: impl IntoIterator<Item = f64>,
+        t_k: impl IntoIterator<Item = f64>,
+    ) -> ModelResult<()> {
+        self.stations_m.clear();
+        self.stations_m.extend(stations_m);
+        self.t_k.clear();
+        self.t_k.extend(t_k);
+        Self::check(&self.stations_m, &self.t_k)
+    }
+
+    /// Sets the temperature at the existing station `s_m` (exactly equal) to `t_k`; false
+    /// (and nothing changed) if there is no such station or `t_k` is not finite and > 0.
+    pub fn set_at_station(&mut self, s_m: f64, t_k: f64) -> bool {
+        let found = self.stations_m.iter().position(|s| *s == s_m);
+        match found {
+            Some(i) if t_k.is_finite() && t_k > 0.0 => {
+                self.t_k[i] = t_k;
+                true
+            }
+            _ => false,
+        }
+    }
+
+    fn check(stations_m: &[f64], t_k: &[f64]) -> ModelResult<()> {
         if stations_m.is_empty() || stations_m.len() != t_k.len() {
             return Err(ModelError::InvalidInput(format!(
                 "temperature profile needs equal, non-zero numbers of stations ({}) and \
@@ -103,7 +135,7 @@ impl TemperatureProfile {
                 "temperature profile has an invalid temperature {t} K"
             )));
         }
-        Ok(TemperatureProfile { stations_m, t_k })
+        Ok(())
     }
 
     /// The same temperature `t_k` (K) everywhere (not validated: the modulus relation rejects

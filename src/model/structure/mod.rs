@@ -10,6 +10,7 @@
 mod basis;
 mod config;
 mod distribution;
+mod eigen;
 mod mass_properties;
 mod material;
 mod modes;
@@ -20,7 +21,7 @@ pub use config::ResolvePolicy;
 pub use distribution::{Block, LineTable, MassLayout};
 pub use mass_properties::MassProperties;
 pub use material::{ModulusCurve, TemperatureProfile};
-pub use modes::{ModalDeformation, Modes};
+pub use modes::{ModalDeformation, ModeWork, Modes};
 
 use crate::model::error::{ModelError, ModelResult};
 use basis::{Basis, ShapeDerivs};
@@ -186,26 +187,25 @@ impl Structure {
         Ok(self.modulus.modulus_pa(temp.at(s_m))? * self.second_moment_m3.at(s_m))
     }
 
-    fn mass_at_nodes(&self, fuel_kg_per_m: f64) -> ModelResult<Vec<f64>> {
-        let f = self.fuel_fraction(fuel_kg_per_m)?;
-        Ok(self
-            .dry_mass_q
+    /// Line mass at each quadrature node with fuel fraction `f` (no allocation: the mass
+    /// properties read it once per derivative evaluation).
+    fn mass_at_nodes(&self, f: f64) -> impl Iterator<Item = f64> + '_ {
+        self.dry_mass_q
             .iter()
             .zip(&self.full_fuel_q)
-            .map(|(d, u)| d + f * u)
-            .collect())
+            .map(move |(d, u)| d + f * u)
     }
 
     /// Total mass, cg and pitch inertia with `fuel_kg_per_m` on board.
     pub fn mass_properties(&self, fuel_kg_per_m: f64) -> ModelResult<MassProperties> {
-        let mass = self.mass_at_nodes(fuel_kg_per_m)?;
+        let f = self.fuel_fraction(fuel_kg_per_m)?;
         let (mut m0, mut m1, mut m2) = (0.0, 0.0, 0.0);
         for ((s, w), m) in self
             .rule
             .nodes_m
             .iter()
             .zip(&self.rule.weights_m)
-            .zip(&mass)
+            .zip(self.mass_at_nodes(f))
         {
             let dm = w * m;
             m0 += dm;
@@ -230,12 +230,37 @@ impl Structure {
         temp: &TemperatureProfile,
         previous: Option<&Modes>,
     ) -> ModelResult<Modes> {
-        let mass = self.mass_at_nodes(fuel_kg_per_m)?;
-        let mut ei = Vec::with_capacity(self.second_moment_q.len());
+        let mut modes = previous.cloned().unwrap_or_default();
+        let mut work = ModeWork::default();
+        self.solve_modes_into(
+            fuel_kg_per_m,
+            temp,
+            previous.is_some(),
+            &mut modes,
+            &mut work,
+        )?;
+        Ok(modes)
+    }
+
+    /// [`Structure::solve_modes`] into `modes`, tracked against what `modes` holds when
+    /// `track`, with the scratch `work`: allocates nothing once `work` and `modes` have held a
+    /// solution of this structure. On an error `modes` is unchanged.
+    pub fn solve_modes_into(
+        &self,
+        fuel_kg_per_m: f64,
+        temp: &TemperatureProfile,
+        track: bool,
+        modes: &mut Modes,
+        work: &mut ModeWork,
+    ) -> ModelResult<()> {
+        let f = self.fuel_fraction(fuel_kg_per_m)?;
+        work.mass_q.clear();
+        work.mass_q.extend(self.mass_at_nodes(f));
+        work.ei_q.clear();
         for (s, i) in self.rule.nodes_m.iter().zip(&self.second_moment_q) {
-            ei.push(self.modulus.modulus_pa(temp.at(*s))? * i);
+            work.ei_q.push(self.modulus.modulus_pa(temp.at(*s))? * i);
         }
-        modes::solve(&self.tables, &mass, &ei, self.retained, self.zeta, previous)
+        modes::solve_into(&self.tables, self.retained, self.zeta, track, modes, work)
     }
 }
 

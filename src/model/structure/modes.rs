@@ -5,9 +5,9 @@
 //! (generalized forces, accelerations, deformation) share the one `Modes` type.
 
 use super::basis::{ShapeDerivs, RIGID_SHAPES};
+use super::eigen;
 use crate::model::deformation::{BeamDeformation, BeamPoint};
 use crate::model::error::{ModelError, ModelResult};
-use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 /// The basis evaluated where the solver needs it, prepared once per structure.
 #[derive(Debug, Clone, PartialEq)]
@@ -39,7 +39,7 @@ pub(crate) struct BasisTables {
 /// eta_i'' = -2 zeta_i omega_i eta_i' - omega_i^2 eta_i + N_i / M_i, where eta_i (m) is the nose
 /// deflection of mode i (+ down), M_i the generalized mass (kg per m of span) and N_i the
 /// generalized force (N per m of span, [`Modes::generalized_forces`]).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Modes {
     length_m: f64,
     n_basis: usize,
@@ -64,225 +64,261 @@ const MIN_NOSE_AMPLITUDE: f64 = 1e-6;
 /// Eigenvalues below this fraction of the largest count as rigid-body (zero) modes.
 const RIGID_EIGENVALUE_FRACTION: f64 = 1e-10;
 
-/// Solves the generalized eigenproblem K x = omega^2 M x for line mass `mass_q` (kg/m^2) and
-/// bending stiffness `ei_q` (N m^2 per m of span) at the quadrature nodes; keeps `retained`
-/// flexible modes, ordered by frequency or, with `previous`, matched to the previous modes.
-pub(crate) fn solve(
+/// Scratch of the eigen-solution, sized at the first solution and reused, so that a re-solution
+/// inside `fmi2DoStep` allocates nothing. Contents between solutions are meaningless.
+#[derive(Debug, Clone, Default)]
+pub struct ModeWork {
+    /// Line mass (kg/m^2) and bending stiffness (N m^2 per m of span) at the quadrature nodes.
+    pub(crate) mass_q: Vec<f64>,
+    pub(crate) ei_q: Vec<f64>,
+    /// Mass and stiffness matrices, the Cholesky factor of the mass, the standard-form matrix
+    /// and its eigenvectors (n_basis^2 each, row-major), the eigenvalues and a column (n_basis).
+    m: Vec<f64>,
+    k: Vec<f64>,
+    l: Vec<f64>,
+    a: Vec<f64>,
+    v: Vec<f64>,
+    lambda: Vec<f64>,
+    column: Vec<f64>,
+    /// Basis indices by increasing eigenvalue.
+    order: Vec<usize>,
+    /// Flexible candidates: coefficients (mode-major), frequency, generalized mass, whether
+    /// the nose moves, and M c.
+    cand_coef: Vec<f64>,
+    cand_omega: Vec<f64>,
+    cand_mass: Vec<f64>,
+    cand_nose: Vec<bool>,
+    cand_mc: Vec<f64>,
+    /// The matching table (MAC, previous mode, candidate, sign) and its result.
+    table: Vec<(f64, usize, usize, f64)>,
+    used: Vec<bool>,
+    matched: Vec<usize>,
+    mac: Vec<f64>,
+    sign: Vec<f64>,
+}
+
+/// Resizes `v` to `n` entries of `fill` (allocates only when it grows beyond its capacity).
+fn sized<T: Clone>(v: &mut Vec<T>, n: usize, fill: T) -> &mut [T] {
+    v.clear();
+    v.resize(n, fill);
+    v
+}
+
+/// Solves the generalized eigenproblem K x = omega^2 M x for the line mass and bending
+/// stiffness in `work.mass_q` and `work.ei_q` (at the quadrature nodes); keeps `retained`
+/// flexible modes in `modes`, ordered by frequency or, with `track`, matched to the modes
+/// `modes` held before. On an error `modes` is unchanged.
+pub(crate) fn solve_into(
     tables: &BasisTables,
-    mass_q: &[f64],
-    ei_q: &[f64],
     retained: usize,
     zeta: f64,
-    previous: Option<&Modes>,
-) -> ModelResult<Modes> {
+    track: bool,
+    modes: &mut Modes,
+    w: &mut ModeWork,
+) -> ModelResult<()> {
     let nb = tables.n_basis;
-    let (m, k) = assemble(tables, mass_q, ei_q);
-    let chol = nalgebra::Cholesky::new(m.clone()).ok_or_else(|| {
-        ModelError::NoConvergence("structure: mass matrix is not positive definite".into())
-    })?;
-    let l = chol.l();
-    let singular = || ModelError::NoConvergence("structure: singular Cholesky factor".into());
-    let x = l.solve_lower_triangular(&k).ok_or_else(singular)?;
-    let a = l
-        .solve_lower_triangular(&x.transpose())
-        .ok_or_else(singular)?;
-    let a = (&a + a.transpose()) * 0.5;
-    let eig = SymmetricEigen::new(a);
-    let mut order: Vec<usize> = (0..nb).collect();
-    order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
-    let lambda_max = order.last().map_or(0.0, |&i| eig.eigenvalues[i]);
-    let flexible = &order[RIGID_SHAPES.min(nb)..];
-    if let Some(&first) = flexible.first() {
-        let stiff = eig.eigenvalues[first] > RIGID_EIGENVALUE_FRACTION * lambda_max;
+    assemble(tables, w);
+    sized(&mut w.l, nb * nb, 0.0);
+    eigen::cholesky(&w.m, nb, &mut w.l)?;
+    sized(&mut w.a, nb * nb, 0.0);
+    sized(&mut w.column, nb, 0.0);
+    eigen::congruence(&w.l, &w.k, nb, &mut w.a, &mut w.column);
+    sized(&mut w.lambda, nb, 0.0);
+    sized(&mut w.v, nb * nb, 0.0);
+    eigen::symmetric_eigen(&mut w.a, nb, &mut w.lambda, &mut w.v)?;
+    w.order.clear();
+    w.order.extend(0..nb);
+    let lambda = &w.lambda;
+    w.order
+        .sort_unstable_by(|&i, &j| lambda[i].total_cmp(&lambda[j]).then(i.cmp(&j)));
+    let lambda_max = w.order.last().map_or(0.0, |&i| lambda[i]);
+    let n_flex = nb.saturating_sub(RIGID_SHAPES);
+    if let Some(&first) = w.order.get(RIGID_SHAPES) {
+        let stiff = lambda[first] > RIGID_EIGENVALUE_FRACTION * lambda_max;
         if !stiff {
             return Err(ModelError::NoConvergence(
                 "structure: more than two zero-frequency modes (no bending stiffness?)".into(),
             ));
         }
     }
-    if retained > flexible.len() {
+    if retained > n_flex {
         return Err(ModelError::Config(format!(
-            "structure: {retained} retained modes but only {} flexible basis functions",
-            flexible.len()
+            "structure: {retained} retained modes but only {n_flex} flexible basis functions"
         )));
     }
-    let total_mass: f64 = mass_q
+    let total_mass: f64 = w
+        .mass_q
         .iter()
         .zip(&tables.weights_m)
         .map(|(m, w)| m * w)
         .sum();
     // Candidate modes: coefficients with c^T M c = 1, then rescaled to phi(0) = 1 where the
     // nose moves (a mode with a node at the nose is an error only if it is retained).
-    let mut candidates = Vec::with_capacity(flexible.len());
-    for &idx in flexible {
-        let y = eig.eigenvectors.column(idx).into_owned();
-        let c = l.tr_solve_lower_triangular(&y).ok_or_else(singular)?;
-        let nose: f64 = (0..nb).map(|j| c[j] * tables.at_grid[j][0]).sum();
+    sized(&mut w.cand_coef, n_flex * nb, 0.0);
+    sized(&mut w.cand_omega, n_flex, 0.0);
+    sized(&mut w.cand_mass, n_flex, 0.0);
+    sized(&mut w.cand_nose, n_flex, false);
+    for (c, &idx) in w.order[RIGID_SHAPES.min(nb)..].iter().enumerate() {
+        let coef = &mut w.cand_coef[c * nb..(c + 1) * nb];
+        for (j, cj) in coef.iter_mut().enumerate() {
+            *cj = w.v[j * nb + idx];
+        }
+        eigen::solve_lower_transposed(&w.l, nb, coef);
+        let nose: f64 = (0..nb).map(|j| coef[j] * tables.at_grid[j][0]).sum();
         let nose_moves = nose.abs() * total_mass.sqrt() > MIN_NOSE_AMPLITUDE;
         let scale = if nose_moves { nose } else { 1.0 };
-        candidates.push(Candidate {
-            omega_rad_s: eig.eigenvalues[idx].max(0.0).sqrt(),
-            coefficients: c / scale,
-            generalized_mass: 1.0 / (scale * scale),
-            nose_moves,
-        });
+        coef.iter_mut().for_each(|cj| *cj /= scale);
+        w.cand_omega[c] = w.lambda[idx].max(0.0).sqrt();
+        w.cand_mass[c] = 1.0 / (scale * scale);
+        w.cand_nose[c] = nose_moves;
     }
-    let matched = match previous {
-        None => Matched {
-            candidate: (0..retained).collect(),
-            mac: vec![1.0; retained],
-            sign: vec![1.0; retained],
-        },
-        Some(prev) => track(prev, &candidates, &m, retained, tables.length_m)?,
-    };
-    if let Some(c) = matched
-        .candidate
-        .iter()
-        .filter_map(|&c| candidates.get(c))
-        .find(|c| !c.nose_moves)
-    {
+    sized(&mut w.matched, retained, usize::MAX);
+    sized(&mut w.mac, retained, 1.0);
+    sized(&mut w.sign, retained, 1.0);
+    // The tracking buffers are sized (with lengths, which a clone keeps) even for an untracked
+    // solution (the first, at initialization), so that the tracked re-solutions in doStep do
+    // not allocate.
+    sized(&mut w.cand_mc, n_flex * nb, 0.0);
+    sized(&mut w.table, retained * n_flex, (0.0, 0, 0, 0.0));
+    sized(&mut w.used, n_flex, false);
+    if track {
+        track_previous(modes, retained, tables.length_m, n_flex, w)?;
+    } else {
+        w.matched.iter_mut().enumerate().for_each(|(i, c)| *c = i);
+    }
+    if let Some(&c) = w.matched.iter().find(|&&c| c < n_flex && !w.cand_nose[c]) {
         return Err(ModelError::NoConvergence(format!(
             "structure: mode at {:.3} rad/s has a node at the nose and cannot be normalised",
-            c.omega_rad_s
+            w.cand_omega[c]
         )));
     }
-    Ok(build(tables, &candidates, &matched, zeta))
+    build(tables, w, zeta, modes);
+    Ok(())
 }
 
-/// Mass and stiffness matrices (seed 001 eqs. 26-27) by the composite quadrature.
-fn assemble(tables: &BasisTables, mass_q: &[f64], ei_q: &[f64]) -> (DMatrix<f64>, DMatrix<f64>) {
+/// Mass and stiffness matrices (seed 001 eqs. 26-27) by the composite quadrature, into
+/// `w.m` and `w.k`.
+fn assemble(tables: &BasisTables, w: &mut ModeWork) {
     let nb = tables.n_basis;
-    let mut m = DMatrix::<f64>::zeros(nb, nb);
-    let mut k = DMatrix::<f64>::zeros(nb, nb);
+    let m = sized(&mut w.m, nb * nb, 0.0);
+    let k = sized(&mut w.k, nb * nb, 0.0);
     let per_node = tables.at_nodes.chunks_exact(nb);
-    for (((phi, w), mq), eq) in per_node.zip(&tables.weights_m).zip(mass_q).zip(ei_q) {
-        let (wm, wk) = (w * mq, w * eq);
+    for (((phi, wq), mq), eq) in per_node.zip(&tables.weights_m).zip(&w.mass_q).zip(&w.ei_q) {
+        let (wm, wk) = (wq * mq, wq * eq);
         for i in 0..nb {
             let (vi, ci) = (wm * phi[i][0], wk * phi[i][2]);
             for j in i..nb {
-                m[(i, j)] += vi * phi[j][0];
-                k[(i, j)] += ci * phi[j][2];
+                m[i * nb + j] += vi * phi[j][0];
+                k[i * nb + j] += ci * phi[j][2];
             }
         }
     }
     for i in 0..nb {
         for j in 0..i {
-            m[(i, j)] = m[(j, i)];
-            k[(i, j)] = k[(j, i)];
+            m[i * nb + j] = m[j * nb + i];
+            k[i * nb + j] = k[j * nb + i];
         }
     }
-    (m, k)
 }
 
-/// One flexible eigenmode of the solution.
-struct Candidate {
-    omega_rad_s: f64,
-    /// Basis coefficients scaled to phi(0) = 1 (to c^T M c = 1 if the nose does not move).
-    coefficients: DVector<f64>,
-    /// c^T M c of the scaled coefficients (kg per m of span).
-    generalized_mass: f64,
-    /// Whether the nose moves enough for the nose normalisation.
-    nose_moves: bool,
+/// (M a) . b for the row-major symmetric `m` (n x n).
+fn m_dot(m: &[f64], n: usize, a: &[f64], b: &[f64]) -> f64 {
+    (0..n)
+        .map(|i| b[i] * (0..n).map(|j| m[i * n + j] * a[j]).sum::<f64>())
+        .sum()
 }
 
-/// The candidate modes chosen for the retained slots.
-struct Matched {
-    /// Candidate index per slot.
-    candidate: Vec<usize>,
-    /// Mass-weighted MAC with the previous mode of the slot (1 when untracked).
-    mac: Vec<f64>,
-    /// +1 or -1: the sign that makes the mode correlate positively with the previous one.
-    sign: Vec<f64>,
-}
-
-/// For each previous mode, the candidate with the largest mass-weighted MAC (greedy on the
-/// largest remaining MAC, each candidate used once), with the sign that keeps the
-/// mass-weighted inner product with the previous mode positive.
-fn track(
+/// For each previous mode (`prev`), the candidate with the largest mass-weighted MAC (greedy
+/// on the largest remaining MAC, each candidate used once), with the sign that keeps the
+/// mass-weighted inner product with the previous mode positive: into `w.matched`, `w.mac`,
+/// `w.sign`.
+fn track_previous(
     prev: &Modes,
-    candidates: &[Candidate],
-    m: &DMatrix<f64>,
     retained: usize,
     length_m: f64,
-) -> ModelResult<Matched> {
-    let nb = m.nrows();
+    n_cand: usize,
+    w: &mut ModeWork,
+) -> ModelResult<()> {
+    let nb = w.lambda.len();
     let same_length = (prev.length_m - length_m).abs() <= 1e-12 * length_m;
     if prev.n_basis != nb || prev.count() != retained || !same_length {
         return Err(ModelError::InvalidInput(format!(
-            "structure: previous modes ({} modes, {} basis functions) do not belong to this \
-             structure ({retained} modes, {nb} basis functions)",
+            "structure: previous modes ({} modes, {} basis functions) do not belong to this              structure ({retained} modes, {nb} basis functions)",
             prev.count(),
             prev.n_basis
         )));
     }
-    let mc: Vec<DVector<f64>> = candidates.iter().map(|c| m * &c.coefficients).collect();
-    let mut table = Vec::with_capacity(retained * candidates.len());
+    let mc = sized(&mut w.cand_mc, n_cand * nb, 0.0);
+    for c in 0..n_cand {
+        let coef = &w.cand_coef[c * nb..(c + 1) * nb];
+        for i in 0..nb {
+            mc[c * nb + i] = (0..nb).map(|j| w.m[i * nb + j] * coef[j]).sum();
+        }
+    }
+    let table = sized(&mut w.table, retained * n_cand, (0.0, 0, 0, 0.0));
     for p in 0..retained {
-        let pc = DVector::from_column_slice(&prev.coefficients[p * nb..(p + 1) * nb]);
-        let pmp = pc.dot(&(m * &pc));
-        for (c, (cand, mcand)) in candidates.iter().zip(&mc).enumerate() {
-            let cross = pc.dot(mcand);
-            let cmc = cand.coefficients.dot(mcand);
+        let pc = &prev.coefficients[p * nb..(p + 1) * nb];
+        let pmp = m_dot(&w.m, nb, pc, pc);
+        for c in 0..n_cand {
+            let mcand = &w.cand_mc[c * nb..(c + 1) * nb];
+            let cross: f64 = pc.iter().zip(mcand).map(|(a, b)| a * b).sum();
+            let cand = &w.cand_coef[c * nb..(c + 1) * nb];
+            let cmc: f64 = cand.iter().zip(mcand).map(|(a, b)| a * b).sum();
             let sign = if cross < 0.0 { -1.0 } else { 1.0 };
-            table.push((cross * cross / (pmp * cmc), p, c, sign));
+            table[p * n_cand + c] = (cross * cross / (pmp * cmc), p, c, sign);
         }
     }
-    table.sort_by(|a, b| b.0.total_cmp(&a.0));
-    let mut out = Matched {
-        candidate: vec![usize::MAX; retained],
-        mac: vec![0.0; retained],
-        sign: vec![1.0; retained],
-    };
-    let mut used = vec![false; candidates.len()];
-    for (mac, p, c, sign) in table {
-        if out.candidate[p] == usize::MAX && !used[c] {
-            out.candidate[p] = c;
-            out.mac[p] = mac;
-            out.sign[p] = sign;
-            used[c] = true;
+    // Largest MAC first; ties in table order (previous mode, then candidate).
+    w.table
+        .sort_unstable_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+    sized(&mut w.mac, retained, 0.0);
+    sized(&mut w.used, n_cand, false);
+    for &(mac, p, c, sign) in &w.table {
+        if w.matched[p] == usize::MAX && !w.used[c] {
+            w.matched[p] = c;
+            w.mac[p] = mac;
+            w.sign[p] = sign;
+            w.used[c] = true;
         }
     }
-    Ok(out)
+    Ok(())
 }
 
-fn build(tables: &BasisTables, candidates: &[Candidate], matched: &Matched, zeta: f64) -> Modes {
+/// Writes the matched candidates of `w` into `modes` (reusing its buffers).
+fn build(tables: &BasisTables, w: &ModeWork, zeta: f64, modes: &mut Modes) {
     let nb = tables.n_basis;
-    let n_pts = tables.grid_intervals + 1;
-    let n = matched.candidate.len();
-    let mut omega = Vec::with_capacity(n);
-    let mut gen_mass = Vec::with_capacity(n);
-    let mut coefficients = Vec::with_capacity(n * nb);
-    let mut grid = Vec::with_capacity(n * n_pts);
-    for (&c, &sign) in matched.candidate.iter().zip(&matched.sign) {
-        let Some(cand) = candidates.get(c) else {
+    let n_cand = w.cand_omega.len();
+    modes.omega_rad_s.clear();
+    modes.generalized_mass_kg_per_m.clear();
+    modes.coefficients.clear();
+    modes.grid.clear();
+    modes.tracking_mac.clear();
+    for ((&c, &sign), &mac) in w.matched.iter().zip(&w.sign).zip(&w.mac) {
+        if c >= n_cand {
             continue;
-        };
-        let coef = &cand.coefficients * sign;
-        omega.push(cand.omega_rad_s);
-        gen_mass.push(cand.generalized_mass);
-        coefficients.extend(coef.iter());
+        }
+        let coef = &w.cand_coef[c * nb..(c + 1) * nb];
+        modes.omega_rad_s.push(w.cand_omega[c]);
+        modes.generalized_mass_kg_per_m.push(w.cand_mass[c]);
+        modes.coefficients.extend(coef.iter().map(|cj| cj * sign));
+        modes.tracking_mac.push(mac);
         for point in tables.at_grid.chunks_exact(nb) {
             let mut d = [0.0; 3];
-            for (b, cj) in point.iter().zip(coef.iter()) {
+            for (b, cj) in point.iter().zip(coef) {
+                let cj = cj * sign;
                 for (dk, bk) in d.iter_mut().zip(b) {
                     *dk += cj * bk;
                 }
             }
-            grid.push(d);
+            modes.grid.push(d);
         }
     }
-    Modes {
-        length_m: tables.length_m,
-        n_basis: nb,
-        zeta: vec![zeta; omega.len()],
-        omega_rad_s: omega,
-        generalized_mass_kg_per_m: gen_mass,
-        coefficients,
-        tracking_mac: matched.mac.clone(),
-        grid_intervals: tables.grid_intervals,
-        grid_step_m: tables.length_m / tables.grid_intervals as f64,
-        grid,
-    }
+    modes.length_m = tables.length_m;
+    modes.n_basis = nb;
+    modes.zeta.clear();
+    modes.zeta.resize(modes.omega_rad_s.len(), zeta);
+    modes.grid_intervals = tables.grid_intervals;
+    modes.grid_step_m = tables.length_m / tables.grid_intervals as f64;
 }
 
 /// Cubic Hermite basis on [0, 1] at t, times the interval length h for the slope terms:

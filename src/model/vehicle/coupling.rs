@@ -6,8 +6,18 @@
 use super::plant::{Layout, Plant, Scratch, SlowState, StationWall};
 use crate::model::boundary_layer::turbulent_flat_plate;
 use crate::model::error::{ModelError, ModelResult};
-use crate::model::structure::{Modes, TemperatureProfile};
+use crate::model::structure::{ModeWork, Modes, TemperatureProfile};
 use crate::model::thermal::{RecoveryHeating, ThermalState};
+
+/// Scratch of a mode re-solution inside doStep: structure temperatures, the profile and its
+/// points, and the eigen-solution's buffers (allocated at the first re-solution, reused).
+#[derive(Debug, Clone, Default)]
+pub struct ResolveWork {
+    temps: Vec<f64>,
+    points: Vec<(f64, f64, usize)>,
+    profile: Option<TemperatureProfile>,
+    modes: ModeWork,
+}
 
 /// The slow submodels' dynamic state.
 #[derive(Debug, Clone, PartialEq)]
@@ -150,11 +160,27 @@ impl SlowModels {
         }
     }
 
-    /// Structure temperatures now, one per thermal station.
-    fn structure_temps(&self, plant: &Plant) -> ModelResult<Vec<f64>> {
-        (0..plant.thermal.station_count())
-            .map(|i| plant.thermal.structure_mean_temperature_k(&self.thermal, i))
-            .collect()
+    /// [`SlowModels::wall`] written into `wall` in place (no allocation) when its profiles
+    /// have the stations of this TPS, else rebuilt.
+    pub fn refresh_wall(&self, plant: &Plant, wall: &mut StationWall) {
+        let th = &plant.thermal;
+        let mut in_place = true;
+        for i in 0..th.station_count() {
+            in_place &= match (th.station(i), th.surface_temperature_k(&self.thermal, i)) {
+                (Some((upper, s)), Ok(t)) => {
+                    let side = if upper {
+                        &mut wall.upper
+                    } else {
+                        &mut wall.lower
+                    };
+                    side.as_mut().is_some_and(|p| p.set_at_station(s, t))
+                }
+                _ => false,
+            };
+        }
+        if !in_place {
+            *wall = self.wall(plant);
+        }
     }
 
     /// One structure check at time `t_s` with the fuel of state `x`: re-solves the modes in
@@ -169,23 +195,57 @@ impl SlowModels {
     ) -> ModelResult<()> {
         self.structure_k += 1;
         let fuel = x[Layout::FUEL].max(0.0);
-        let temps = self.structure_temps(plant)?;
-        let dtemp = temps
-            .iter()
-            .zip(&self.modes_temps_k)
-            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        let th = &plant.thermal;
+        let mut dtemp = 0.0f64;
+        for (i, before) in self.modes_temps_k.iter().enumerate() {
+            let t = th.structure_mean_temperature_k(&self.thermal, i)?;
+            dtemp = dtemp.max((t - before).abs());
+        }
         let policy = plant.structure.resolve_policy();
         if !policy.due(t_s - self.modes_time_s, fuel - self.modes_fuel_kg_m, dtemp) {
             return Ok(());
         }
-        let profile = structure_profile(plant, &temps)?;
-        slow.modes = plant
+        let w = &mut slow.resolve;
+        w.temps.clear();
+        for i in 0..th.station_count() {
+            w.temps
+                .push(th.structure_mean_temperature_k(&self.thermal, i)?);
+        }
+        let profile = w
+            .profile
+            .get_or_insert_with(|| TemperatureProfile::uniform(0.0));
+        structure_profile_into(plant, &w.temps, &mut w.points, profile)?;
+        plant
             .structure
-            .solve_modes(fuel, &profile, Some(&slow.modes))?;
+            .solve_modes_into(fuel, profile, true, &mut slow.modes, &mut w.modes)?;
         self.modes_fuel_kg_m = fuel;
-        self.modes_temps_k = temps;
+        self.modes_temps_k.clone_from(&w.temps);
         self.modes_time_s = t_s;
         Ok(())
+    }
+
+    /// Solves the modes for the fuel and structure temperatures recorded as in force
+    /// (`modes_fuel_kg_m`, `modes_temps_k`) into `slow.modes`, tracked against what it holds
+    /// when `track`; sizes the scratch of later re-solutions (at initialization).
+    pub fn solve_modes_in_force(
+        &self,
+        plant: &Plant,
+        slow: &mut SlowState,
+        track: bool,
+    ) -> ModelResult<()> {
+        let w = &mut slow.resolve;
+        w.temps.reserve(self.modes_temps_k.len());
+        let profile = w
+            .profile
+            .get_or_insert_with(|| TemperatureProfile::uniform(0.0));
+        structure_profile_into(plant, &self.modes_temps_k, &mut w.points, profile)?;
+        plant.structure.solve_modes_into(
+            self.modes_fuel_kg_m,
+            profile,
+            track,
+            &mut slow.modes,
+            &mut w.modes,
+        )
     }
 
     /// The eigen-solution in force, re-solved from the fuel and temperatures it was solved for
@@ -223,7 +283,21 @@ impl SlowModels {
 /// Structure temperature along the body from the per-station temperatures (upper and lower
 /// stations at the same body station are averaged).
 pub fn structure_profile(plant: &Plant, temps: &[f64]) -> ModelResult<TemperatureProfile> {
-    let mut pts: Vec<(f64, f64, usize)> = Vec::new();
+    let mut profile = TemperatureProfile::uniform(0.0);
+    structure_profile_into(plant, temps, &mut Vec::new(), &mut profile)?;
+    Ok(profile)
+}
+
+/// [`structure_profile`] into `out`, with `points` as scratch (no allocation within their
+/// capacities).
+fn structure_profile_into(
+    plant: &Plant,
+    temps: &[f64],
+    points: &mut Vec<(f64, f64, usize)>,
+    out: &mut TemperatureProfile,
+) -> ModelResult<()> {
+    let pts = points;
+    pts.clear();
     for (i, t) in temps.iter().enumerate() {
         let (_, s) = plant.thermal.station(i).unwrap_or((true, 0.0));
         match pts.iter_mut().find(|p| (p.0 - s).abs() < 1e-9) {
@@ -234,14 +308,15 @@ pub fn structure_profile(plant: &Plant, temps: &[f64]) -> ModelResult<Temperatur
             None => pts.push((s, *t, 1)),
         }
     }
-    pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+    // Stations are distinct (merged within 1e-9), so the unstable sort gives the one order.
+    pts.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
     if pts.is_empty() {
-        return Ok(TemperatureProfile::uniform(
-            temps.first().copied().unwrap_or(293.15),
-        ));
+        // No thermal stations (temps is empty): a uniform room temperature.
+        *out = TemperatureProfile::uniform(temps.first().copied().unwrap_or(293.15));
+        return Ok(());
     }
-    TemperatureProfile::new(
-        pts.iter().map(|p| p.0).collect(),
-        pts.iter().map(|p| p.1 / p.2 as f64).collect(),
+    out.assign(
+        pts.iter().map(|p| p.0),
+        pts.iter().map(|p| p.1 / p.2 as f64),
     )
 }

@@ -115,6 +115,8 @@ pub struct SlowState {
     pub modes: Modes,
     /// Wall temperature for skin friction, by surface and station.
     pub wall: StationWall,
+    /// Scratch of the mode re-solutions (not part of the results).
+    pub resolve: super::coupling::ResolveWork,
 }
 
 /// Wall temperatures along each surface from its thermal stations (piecewise linear, constant

@@ -20,7 +20,7 @@
 
 use super::autopilot::Reference;
 use super::control::{gains_of, Applied, ControlLaw, SATURATION_MESSAGES, SAT_CHOKE, SAT_DIFFUSER};
-use super::coupling::{structure_profile, SlowModels};
+use super::coupling::SlowModels;
 use super::integrator::{FastState, IntegratorWork, StepFailure, EVENT_TIME_REL_TOL};
 use super::linearize::{self, Linearization};
 use super::options::Options;
@@ -156,14 +156,14 @@ impl Simulation {
         let t_wall0 = simcfg.initial_wall_temperature_deg_r * K_PER_DEG_R;
         let fuel0 = ic.fuel_fraction * plant.structure.fuel_capacity_kg_per_m();
         let models = SlowModels::new(&plant, t_wall0, fuel0, t_start_s);
-        let profile = structure_profile(&plant, &models.modes_temps_k)?;
-        let modes = plant.structure.solve_modes(fuel0, &profile, None)?;
+        let mut slow = SlowState {
+            modes: Default::default(),
+            wall: models.wall(&plant),
+            resolve: Default::default(),
+        };
+        models.solve_modes_in_force(&plant, &mut slow, false)?;
         let atm = crate::model::atmosphere::us76(ic.altitude_m)?;
         let v0 = ic.mach * atm.a_m_s;
-        let slow = SlowState {
-            modes,
-            wall: models.wall(&plant),
-        };
         let mut x = vec![0.0; layout.len()];
         RigidState {
             v_m_s: v0,
@@ -412,7 +412,7 @@ impl Simulation {
             &self.ws.scratch,
             self.options.thermal_interval_s,
         )?;
-        self.slow.wall = self.state.models.wall(plant);
+        self.state.models.refresh_wall(plant, &mut self.slow.wall);
         Ok(())
     }
 
@@ -516,10 +516,8 @@ impl Simulation {
             .models
             .resolve_modes(plant, &self.slow.modes, &omegas)
             .map_err(|e| e.to_string())?;
-        self.slow = SlowState {
-            modes,
-            wall: st.models.wall(plant),
-        };
+        self.slow.modes = modes;
+        self.slow.wall = st.models.wall(plant);
         self.state = st;
         // The outputs at the restored state with the saved inputs. An evaluation that fails
         // there (inputs set beyond the envelope just before the save) does not make the state

@@ -1,0 +1,168 @@
+//! No heap allocation inside `fmi2DoStep` after initialization (issue 11): a counting global
+//! allocator counts the allocations this thread makes across many doSteps through the C API,
+//! with the elevator input changing every step (the first-stage cache missed), a 1 deg doublet,
+//! TPS updates and structure checks every 0.1 s, and mode re-solutions forced by zero re-solve
+//! thresholds in a copied vehicle.json. Expected count: 0 (the target itself).
+//!
+//! To find an allocation: `HV_ALLOC_BACKTRACE=1 cargo test --test no_alloc -- --nocapture`
+//! prints the backtrace of the first few allocations counted.
+
+mod support;
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::ffi::CString;
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use support::fmu::{self, Fmu, OK};
+
+thread_local! {
+    /// Whether this thread's allocations are counted now.
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+    /// Allocations counted on this thread.
+    static COUNT: Cell<u64> = const { Cell::new(0) };
+    /// Inside the backtrace printer (its own allocations are not counted).
+    static REPORTING: Cell<bool> = const { Cell::new(false) };
+}
+
+/// Whether to print backtraces (read from the environment before counting starts: reading it
+/// allocates).
+static BACKTRACE: AtomicBool = AtomicBool::new(false);
+
+/// How many backtraces the debug mode prints.
+const BACKTRACES: u64 = 200;
+
+struct Counting;
+
+impl Counting {
+    fn note(&self) {
+        let counting = COUNTING.try_with(Cell::get).unwrap_or(false);
+        let reporting = REPORTING.try_with(Cell::get).unwrap_or(true);
+        if !counting || reporting {
+            return;
+        }
+        let n = COUNT.with(|c| {
+            c.set(c.get() + 1);
+            c.get()
+        });
+        if n <= BACKTRACES && BACKTRACE.load(Ordering::Relaxed) {
+            REPORTING.with(|r| r.set(true));
+            eprintln!(
+                "allocation {n}:\n{}",
+                std::backtrace::Backtrace::force_capture()
+            );
+            REPORTING.with(|r| r.set(false));
+        }
+    }
+}
+
+// SAFETY: forwards every call to the system allocator unchanged; the bookkeeping touches only
+// const-initialized thread-locals (which do not allocate).
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        self.note();
+        System.alloc(layout)
+    }
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        self.note();
+        System.alloc_zeroed(layout)
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        self.note();
+        System.realloc(ptr, layout, new_size)
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        System.dealloc(ptr, layout)
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+/// Default communication step (modelDescription.xml's DefaultExperiment).
+const H: f64 = 0.01;
+/// Steps counted: 6 s of flight, through the doublet at 2-4 s.
+const STEPS: usize = 600;
+/// TPS update and structure check interval of this run (s): 60 of each while counting.
+const SLOW_INTERVAL_S: f64 = 0.1;
+
+/// A resources folder whose vehicle.json re-solves the modes at every structure check (zero
+/// thresholds, no minimum interval beyond the check interval).
+fn resolving_folder() -> CString {
+    let dir: PathBuf =
+        std::env::temp_dir().join(format!("hv-no-alloc-{}/resources", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let shipped = include_str!("../resources/vehicle.json");
+    let changed = shipped
+        .replacen("\"min_interval_s\": 1.0", "\"min_interval_s\": 0.0", 1)
+        .replacen(
+            "\"fuel_change_kg_per_m\": 5.0",
+            "\"fuel_change_kg_per_m\": 0.0",
+            1,
+        )
+        .replacen(
+            "\"temperature_change_k\": 2.0",
+            "\"temperature_change_k\": 0.0",
+            1,
+        );
+    assert_eq!(
+        changed.matches("_s\": 0.0,").count(),
+        1,
+        "min_interval_s replaced"
+    );
+    std::fs::write(dir.join("vehicle.json"), changed).unwrap();
+    CString::new(format!("file://{}", dir.display())).unwrap()
+}
+
+/// The allocations made on this thread while `f` runs.
+fn allocations_in(f: impl FnOnce()) -> u64 {
+    let wanted = std::env::var_os("HV_ALLOC_BACKTRACE").is_some();
+    BACKTRACE.store(wanted, Ordering::Relaxed);
+    COUNT.with(|c| c.set(0));
+    COUNTING.with(|c| c.set(true));
+    f();
+    COUNTING.with(|c| c.set(false));
+    COUNT.with(Cell::get)
+}
+
+#[test]
+fn do_step_allocates_nothing_after_initialization() {
+    let folder = resolving_folder();
+    let mut f = Fmu::instantiate("no_alloc", Some(&folder)).expect("instantiate");
+    let slow = [
+        fmu::vr("thermal_update_interval"),
+        fmu::vr("structure_update_interval"),
+    ];
+    assert_eq!(f.set_real(&slow, &[SLOW_INTERVAL_S; 2]), OK);
+    f.initialize(0.0);
+    let elevator = fmu::vr("delta_elevator");
+    let omega = fmu::vr("omega_1");
+    let outputs = fmu::real_vrs("output");
+    let mut values = vec![0.0; outputs.len()];
+    let (_, omega_start) = f.get_real(&[omega]);
+    // Buffers and first-call caches settle in one step before counting.
+    assert_eq!(f.step(H), OK, "{}", f.log_text());
+    let mut status = Vec::with_capacity(3 * STEPS);
+    let n = allocations_in(|| {
+        for k in 1..=STEPS {
+            let t = k as f64 * H;
+            let doublet = if (2.0..3.0).contains(&t) {
+                1f64.to_radians()
+            } else if (3.0..4.0).contains(&t) {
+                -1f64.to_radians()
+            } else {
+                0.0
+            };
+            // A small input that changes every step, as an external controller's does.
+            let u = doublet + 1e-4 * (0.3 * k as f64).sin();
+            status.push(f.set_real(&[elevator], &[u]));
+            status.push(f.step(H));
+            status.push(f.get_real_into(&outputs, &mut values));
+        }
+    });
+    assert!(status.iter().all(|s| *s == OK), "{}", f.log_text());
+    // The modes were re-solved while counting (the frequency moved with fuel and temperature).
+    let (_, omega_end) = f.get_real(&[omega]);
+    assert_ne!(omega_start, omega_end, "no mode re-solution happened");
+    assert_eq!(n, 0, "allocations in {STEPS} doSteps");
+}
