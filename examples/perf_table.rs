@@ -12,6 +12,8 @@ mod fmu;
 
 use fmu::{Fmu, OK};
 use std::time::Instant;
+use HypersonicVehicle::model::config::DEFAULT_VEHICLE_JSON;
+use HypersonicVehicle::model::vehicle::{default_scenario, Inputs, Simulation};
 
 const STOP_S: f64 = 20.0;
 const REFERENCE_STEP_S: f64 = 5e-4;
@@ -63,6 +65,27 @@ fn run(h: f64, integrator_step: Option<f64>) -> (f64, Vec<Vec<f64>>) {
     (t0.elapsed().as_secs_f64(), rows)
 }
 
+/// Evaluations per timed batch of [`evaluation_cost_s`].
+const EVALS_PER_BATCH: usize = 2000;
+
+/// One derivative evaluation of the coupled vehicle at the trim, default fidelity (s): median
+/// over 9 batches.
+fn evaluation_cost_s() -> f64 {
+    let mut sim = Simulation::new(DEFAULT_VEHICLE_JSON, &default_scenario(), 0.0).expect("trim");
+    let inputs = Inputs::default();
+    median(
+        (0..9)
+            .map(|_| {
+                let t0 = Instant::now();
+                for _ in 0..EVALS_PER_BATCH {
+                    std::hint::black_box(sim.state_derivative(&inputs).expect("eval"));
+                }
+                t0.elapsed().as_secs_f64() / EVALS_PER_BATCH as f64
+            })
+            .collect(),
+    )
+}
+
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
@@ -77,6 +100,14 @@ fn main() {
                 .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string())
         })
         .unwrap_or_else(|| "unknown CPU".into());
+    if std::env::args().any(|a| a == "--evaluations") {
+        // For a profiler: only the evaluation loop.
+        println!(
+            "one derivative evaluation: {:.2} us",
+            evaluation_cost_s() * 1e6
+        );
+        return;
+    }
     let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
     println!("machine: {cpu}, {cores} logical cores (shared: medians of several runs)");
     let init = median(
@@ -93,6 +124,10 @@ fn main() {
     println!(
         "initialization (instantiate .. exitInitializationMode, trim included): {:.2} ms",
         init * 1e3
+    );
+    println!(
+        "one derivative evaluation (default fidelity, at the trim): {:.2} us",
+        evaluation_cost_s() * 1e6
     );
     let (_, reference) = run(0.01, Some(REFERENCE_STEP_S));
     let excursion: Vec<f64> = (0..COMPARED.len())

@@ -61,7 +61,8 @@ const CF_TURBULENT_COEFF: f64 = 0.0592;
 pub fn viscosity_sutherland_seed(t_k: f64) -> f64 {
     let t_r = t_k / K_PER_DEG_R;
     let slug_per_ft_s_to_pa_s = KG_PER_SLUG / M_PER_FT;
-    SUTHERLAND_COEFF_SEED_SLUG_FT_S * slug_per_ft_s_to_pa_s * t_r.powf(1.5)
+    // T^1.5 as T sqrt(T): one square root instead of a power (equal to round-off).
+    SUTHERLAND_COEFF_SEED_SLUG_FT_S * slug_per_ft_s_to_pa_s * (t_r * t_r.sqrt())
         / (t_r + SUTHERLAND_S_SEED_DEG_R)
 }
 
@@ -71,14 +72,14 @@ pub fn reference_temperature(t_e_k: f64, m_e: f64, t_wall_k: f64) -> f64 {
     t_e_k * (1.0 + ECKERT_MACH_COEFF * m_e * m_e + ECKERT_WALL_COEFF * (t_wall_k / t_e_k - 1.0))
 }
 
-/// Turbulent flat plate at running length `run_length_m` (> 0) from the surface's leading edge,
-/// under the edge state `edge`, with wall temperature `t_wall_k` (> 0).
-pub fn turbulent_flat_plate(
+/// Eckert reference state of the edge `edge` over a wall at `t_wall_k`: (T* (K), rho* (kg/m^3),
+/// mu* (Pa s), |u_e| (m/s)), the inputs checked.
+fn reference_state(
     edge: &FlowState,
     run_length_m: f64,
     t_wall_k: f64,
     props: &BoundaryLayerProps,
-) -> ModelResult<BoundaryLayerPoint> {
+) -> ModelResult<(f64, f64, f64, f64)> {
     for (v, what) in [
         (edge.p_pa, "edge pressure"),
         (edge.t_k, "edge temperature"),
@@ -96,7 +97,6 @@ pub fn turbulent_flat_plate(
             edge.p_pa, edge.t_k
         )));
     }
-    let u_e = edge.v_m_s.abs();
     let t_ref = reference_temperature(edge.t_k, edge.mach, t_wall_k);
     if t_ref <= 0.0 {
         return Err(ModelError::InvalidInput(format!(
@@ -104,7 +104,23 @@ pub fn turbulent_flat_plate(
         )));
     }
     let rho_ref = edge.p_pa / (props.r_gas * t_ref);
-    let mu_ref = viscosity_sutherland_seed(t_ref);
+    Ok((
+        t_ref,
+        rho_ref,
+        viscosity_sutherland_seed(t_ref),
+        edge.v_m_s.abs(),
+    ))
+}
+
+/// Turbulent flat plate at running length `run_length_m` (> 0) from the surface's leading edge,
+/// under the edge state `edge`, with wall temperature `t_wall_k` (> 0).
+pub fn turbulent_flat_plate(
+    edge: &FlowState,
+    run_length_m: f64,
+    t_wall_k: f64,
+    props: &BoundaryLayerProps,
+) -> ModelResult<BoundaryLayerPoint> {
+    let (t_ref, rho_ref, mu_ref, u_e) = reference_state(edge, run_length_m, t_wall_k, props)?;
     let re_ref = rho_ref * u_e * run_length_m / mu_ref;
     // u_e = 0 gives no friction and no convection (Re* = 0; the limit of tau and h is 0).
     let cf = if re_ref > 0.0 {
@@ -125,6 +141,23 @@ pub fn turbulent_flat_plate(
         t_recovery_k: t_aw,
         h_w_m2k: h,
         q_conv_w_m2: h * (t_aw - t_wall_k),
+    })
+}
+
+/// The wall shear of [`turbulent_flat_plate`] times the running length to the 1/5,
+/// `tau_w x^(1/5)` (Pa m^(1/5)), which does not depend on `x` (c_f* ~ Re*^(-1/5)): what a
+/// panel's mean shear needs, without the Prandtl-number terms of the heating.
+pub fn wall_shear_times_run_fifth(
+    edge: &FlowState,
+    t_wall_k: f64,
+    props: &BoundaryLayerProps,
+) -> ModelResult<f64> {
+    let (_, rho_ref, mu_ref, u_e) = reference_state(edge, 1.0, t_wall_k, props)?;
+    let re_per_m = rho_ref * u_e / mu_ref;
+    Ok(if re_per_m > 0.0 {
+        0.5 * CF_TURBULENT_COEFF / re_per_m.powf(0.2) * rho_ref * u_e * u_e
+    } else {
+        0.0
     })
 }
 

@@ -2,6 +2,7 @@
 //! face marched by shock-expansion theory from the stream that reaches it.
 
 use super::accumulators::{Mean, Sums};
+use super::friction::run_factor;
 use super::geometry::Plate;
 use super::panel::{beam_at, Panel};
 use super::waves::Marcher;
@@ -107,6 +108,7 @@ impl Aero {
                     w_dot: beam.w_dot_m_s + beam.slope_dot * xi * cs,
                     run0_m: k as f64 * dl,
                     run1_m: (k as f64 + 1.0) * dl,
+                    run_factor: run_factor(k as f64 * dl, (k as f64 + 1.0) * dl),
                 };
                 if k == 0 {
                     m.turn_to(panel.theta(inp.alpha_rad))?;

@@ -61,7 +61,7 @@ use control_surface::FaceMeans;
 pub use control_surface::{ElevatorRegime, Stream};
 pub use geometry::{Geometry, GeometryConfig, LowerPart, Plate};
 pub use options::{AeroOptions, ControlSurfaceInflow, NacelleInflow, PistonTheory, PistonVelocity};
-use panel::{beam_at, Panel};
+use panel::{beam_at, Panel, RigidPanel};
 pub use piston::{body_velocity, piston_pressure, RigidMotion};
 use waves::{plume, Marcher};
 
@@ -205,6 +205,8 @@ pub struct Aero {
     options: AeroOptions,
     /// Station breaks shared by the upper and the lower surface (m).
     breaks: Vec<f64>,
+    /// The rigid upper and lower panels of each station interval, and the lower part it lies in.
+    rigid_panels: Vec<(RigidPanel, RigidPanel, LowerPart)>,
     bl: BoundaryLayerProps,
 }
 
@@ -259,10 +261,31 @@ impl Aero {
             gamma: options.gamma,
             r_gas: R_AIR,
         };
+        let g = &geometry;
+        let exit_s = g.exit_station_m();
+        let rigid_panels = breaks
+            .windows(2)
+            .map(|w| {
+                let (s0, s1) = (w[0], w[1]);
+                let (sm, ds) = (0.5 * (s0 + s1), s1 - s0);
+                let part = g.lower_part(sm);
+                let run = match part {
+                    LowerPart::Forebody => (s0, s1),
+                    LowerPart::Nacelle => (s0 - g.forebody_m, s1 - g.forebody_m),
+                    LowerPart::Aftbody => (s0 - exit_s, s1 - exit_s),
+                };
+                (
+                    RigidPanel::new(ds, g.upper(sm), (s0, s1)),
+                    RigidPanel::new(ds, g.lower(sm), run),
+                    part,
+                )
+            })
+            .collect();
         Ok(Aero {
             geometry,
             options,
             breaks,
+            rigid_panels,
             bl,
         })
     }
@@ -425,13 +448,14 @@ impl Aero {
         let canard_s = g.canard.map(|c| c.hinge_s_m);
         let mut local = LocalStreams::default();
         let mut prev_part = LowerPart::Forebody;
-        for w in self.breaks.windows(2) {
+        for (w, (rigid_upper, rigid_lower, part)) in self.breaks.windows(2).zip(&self.rigid_panels)
+        {
             let (s0, s1) = (w[0], w[1]);
             let sm = 0.5 * (s0 + s1);
             let ds = s1 - s0;
             let beam = beam_at(inp.deformation, sm)?;
             // upper surface, from the nose
-            let pu = Panel::fuselage(true, sm, ds, g.upper(sm), &beam, (s0, s1));
+            let pu = Panel::fuselage(true, sm, rigid_upper, &beam);
             upper.turn_to(pu.theta(alpha))?;
             let fu = self.panel_force(ctx, &pu, &upper.state)?;
             sums.add(&fu, (pu.s_m, pu.z_m), ctx.cg);
@@ -442,13 +466,13 @@ impl Aero {
             }
             push_edge(out, &pu, &upper.state, fu.p_total);
             // lower surface
-            let part = g.lower_part(sm);
-            let (r0, r1, mean) = match part {
-                LowerPart::Forebody => (s0, s1, &mut means.lower_fore),
-                LowerPart::Nacelle => (s0 - g.forebody_m, s1 - g.forebody_m, &mut means.nacelle),
-                LowerPart::Aftbody => (s0 - exit_s, s1 - exit_s, &mut means.aftbody),
+            let part = *part;
+            let mean = match part {
+                LowerPart::Forebody => &mut means.lower_fore,
+                LowerPart::Nacelle => &mut means.nacelle,
+                LowerPart::Aftbody => &mut means.aftbody,
             };
-            let pl = Panel::fuselage(false, sm, ds, g.lower(sm), &beam, (r0, r1));
+            let pl = Panel::fuselage(false, sm, rigid_lower, &beam);
             let state = match part {
                 LowerPart::Forebody | LowerPart::Nacelle => {
                     if part == LowerPart::Nacelle

@@ -1,7 +1,7 @@
 //! One flat panel on the deformed outline and the steady, unsteady and viscous force on it.
 
 use super::accumulators::PanelForce;
-use super::friction::panel_mean_shear_pa;
+use super::friction::{panel_mean_shear_pa, run_factor};
 use super::piston::piston_pressure;
 use super::{Aero, Ctx};
 use crate::model::aero::options::PistonTheory;
@@ -24,29 +24,50 @@ pub(super) struct Panel {
     /// Running length from the leading edge at the panel's ends (m).
     pub run0_m: f64,
     pub run1_m: f64,
+    /// [`super::friction::run_factor`] of the running lengths (m^(-1/5)).
+    pub run_factor: f64,
+}
+
+/// What a fuselage panel keeps from evaluation to evaluation (the rigid geometry of its
+/// station interval on one surface).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct RigidPanel {
+    /// Rigid depth (m) and downward inclination (rad) at the mid-station.
+    pub rigid: (f64, f64),
+    /// Surface length (m).
+    pub len_m: f64,
+    /// Running lengths from the surface's leading edge at the ends (m) and their run factor.
+    pub run: (f64, f64),
+    pub run_factor: f64,
+}
+
+impl RigidPanel {
+    /// Over the station interval of length `ds` with rigid (z, sigma) `rigid` and running
+    /// lengths `run`.
+    pub fn new(ds: f64, rigid: (f64, f64), run: (f64, f64)) -> RigidPanel {
+        RigidPanel {
+            rigid,
+            len_m: ds / rigid.1.cos(),
+            run,
+            run_factor: run_factor(run.0, run.1),
+        }
+    }
 }
 
 impl Panel {
-    /// A fuselage panel over the station interval [s0, s0 + ds] with rigid depth and inclination
-    /// `rigid` = (z, sigma), running lengths `run` from its surface's leading edge. The skin is
-    /// inextensible: the panel keeps its rigid length and turns by the beam slope.
-    pub fn fuselage(
-        upper: bool,
-        sm: f64,
-        ds: f64,
-        rigid: (f64, f64),
-        beam: &BeamPoint,
-        run: (f64, f64),
-    ) -> Panel {
+    /// A fuselage panel at mid-station `sm` of the rigid panel `r`, deformed by `beam`. The
+    /// skin is inextensible: the panel keeps its rigid length and turns by the beam slope.
+    pub fn fuselage(upper: bool, sm: f64, r: &RigidPanel, beam: &BeamPoint) -> Panel {
         Panel {
             s_m: sm,
-            z_m: rigid.0 + beam.w_m,
-            len_m: ds / rigid.1.cos(),
-            sigma: rigid.1 + beam.slope,
+            z_m: r.rigid.0 + beam.w_m,
+            len_m: r.len_m,
+            sigma: r.rigid.1 + beam.slope,
             upper,
             w_dot: beam.w_dot_m_s,
-            run0_m: run.0,
-            run1_m: run.1,
+            run0_m: r.run.0,
+            run1_m: r.run.1,
+            run_factor: r.run_factor,
         }
     }
 
@@ -102,7 +123,7 @@ impl Aero {
         // viscous: mean wall shear over the panel, along the surface in the flow direction (aft)
         let viscous = if self.options.viscous {
             let t_w = inp.wall.t_wall_k(p.upper, p.s_m);
-            let tau = panel_mean_shear_pa(st, p.run0_m, p.run1_m, t_w, &self.bl)?;
+            let tau = panel_mean_shear_pa(st, p.run_factor, t_w, &self.bl)?;
             let (sn, cs) = p.sigma.sin_cos();
             (tau * p.len_m * cs, tau * p.len_m * sn)
         } else {
