@@ -196,6 +196,19 @@ pub struct AeroOutputs {
     pub elevator_leading_edge_z_m: f64,
     pub shear_layer_z_m: f64,
     pub edges: Vec<SurfaceEdge>,
+    /// The lower-forebody march of the last [`Aero::forebody_recorded`] into these outputs.
+    pub forebody_march: ForebodyMarch,
+}
+
+/// The lower-forebody march as [`Aero::forebody_recorded`] left it, panel by panel: what
+/// [`Aero::evaluate`] reuses while it meets the same freestream, gamma and panel angles (the
+/// march is then the same to the last bit), instead of marching the forebody a second time.
+#[derive(Debug, Clone, Default)]
+pub struct ForebodyMarch {
+    /// Freestream and gamma of the recorded march (None: nothing recorded).
+    start: Option<(FlowState, f64)>,
+    /// Surface angle to the freestream (rad) and the state behind each panel.
+    panels: Vec<(f64, FlowState)>,
 }
 
 /// Geometry and options of the aerodynamic model.
@@ -321,6 +334,32 @@ impl Aero {
         alpha_rad: f64,
         deformation: &dyn BeamDeformation,
     ) -> ModelResult<ForebodyFlow> {
+        self.forebody_march(freestream, alpha_rad, deformation, None)
+    }
+
+    /// [`Aero::forebody`], recording the march in `record` for a following
+    /// [`Aero::evaluate`] with the same inputs (no allocation once `record` has grown).
+    pub fn forebody_recorded(
+        &self,
+        freestream: &FlowState,
+        alpha_rad: f64,
+        deformation: &dyn BeamDeformation,
+        record: &mut ForebodyMarch,
+    ) -> ModelResult<ForebodyFlow> {
+        self.forebody_march(freestream, alpha_rad, deformation, Some(record))
+    }
+
+    fn forebody_march(
+        &self,
+        freestream: &FlowState,
+        alpha_rad: f64,
+        deformation: &dyn BeamDeformation,
+        mut record: Option<&mut ForebodyMarch>,
+    ) -> ModelResult<ForebodyFlow> {
+        if let Some(r) = record.as_deref_mut() {
+            r.start = None;
+            r.panels.clear();
+        }
         check_freestream(freestream)?;
         require_finite(alpha_rad, "angle of attack")?;
         let g = &self.geometry;
@@ -341,7 +380,13 @@ impl Aero {
                 shock = oblique_shock::weak(freestream.mach, theta, self.options.gamma)?.beta_rad;
             }
             m.turn_to(theta)?;
+            if let Some(r) = record.as_deref_mut() {
+                r.panels.push((theta, m.state));
+            }
             sigma_last = sigma;
+        }
+        if let Some(r) = record {
+            r.start = Some((*freestream, self.options.gamma));
         }
         let lip = beam_at(deformation, g.forebody_m)?;
         let lip_s = g.forebody_m;
@@ -448,7 +493,10 @@ impl Aero {
         let canard_s = g.canard.map(|c| c.hinge_s_m);
         let mut local = LocalStreams::default();
         let mut prev_part = LowerPart::Forebody;
-        for (w, (rigid_upper, rigid_lower, part)) in self.breaks.windows(2).zip(&self.rigid_panels)
+        // The lower forebody as `forebody_recorded` marched it, while the angles agree.
+        let mut reuse = out.forebody_march.start == Some((fs, gamma));
+        for (i, (w, (rigid_upper, rigid_lower, part))) in
+            self.breaks.windows(2).zip(&self.rigid_panels).enumerate()
         {
             let (s0, s1) = (w[0], w[1]);
             let sm = 0.5 * (s0 + s1);
@@ -482,7 +530,22 @@ impl Aero {
                         // the nacelle underside starts afresh in the freestream at the cowl lip
                         lower = Marcher::new(fs, gamma, R_AIR);
                     }
-                    lower.turn_to(pl.theta(alpha))?;
+                    let theta = pl.theta(alpha);
+                    let recorded = if reuse && part == LowerPart::Forebody {
+                        out.forebody_march.panels.get(i).copied()
+                    } else {
+                        None
+                    };
+                    match recorded {
+                        Some((t, state)) if t == theta => {
+                            lower.state = state;
+                            lower.theta_rad = theta;
+                        }
+                        _ => {
+                            reuse = false;
+                            lower.turn_to(theta)?;
+                        }
+                    }
                     if part == LowerPart::Nacelle {
                         local.under_nacelle = Some(Stream {
                             state: lower.state,
@@ -641,4 +704,52 @@ fn check_freestream(s: &FlowState) -> ModelResult<()> {
         });
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::atmosphere::us76;
+    use crate::model::config::{parse, DEFAULT_VEHICLE_JSON};
+    use crate::model::deformation::Rigid;
+
+    /// Lift, drag and moment of `aero` at `alpha_rad` with the forebody march in `out` as the
+    /// caller left it (the forebody flow itself computed fresh).
+    fn forces(aero: &Aero, fs: &FlowState, alpha_rad: f64, out: &mut AeroOutputs) -> [u64; 3] {
+        let fb = aero.forebody(fs, alpha_rad, &Rigid).unwrap();
+        let wall = aero.default_wall();
+        let inp = AeroInputs {
+            freestream: *fs,
+            alpha_rad,
+            q_rad_s: 0.0,
+            elevator_rad: 0.0,
+            canard_rad: 0.0,
+            cg_station_m: 0.5 * aero.geometry().length_m,
+            deformation: &Rigid,
+            forebody: &fb,
+            engine_exit: None,
+            wall: &wall,
+            piston: PistonTheory::Linear,
+            piston_reference_m_s: None,
+        };
+        aero.evaluate(&inp, out).unwrap();
+        [out.lift_n, out.drag_n, out.moment_nm].map(f64::to_bits)
+    }
+
+    /// The recorded forebody march gives the bits of a fresh march when its inputs match, and
+    /// a stale record (another angle of attack) is not used (`regress_*`: the model's own
+    /// fresh evaluation).
+    #[test]
+    fn regress_recorded_forebody_march_changes_no_bit() {
+        let aero = Aero::from_config(&parse(DEFAULT_VEHICLE_JSON).unwrap()).unwrap();
+        let fs = us76(25_000.0).unwrap().flow_at_mach(8.0);
+        let (a, b) = (2f64.to_radians(), 3f64.to_radians());
+        let fresh = |alpha| forces(&aero, &fs, alpha, &mut AeroOutputs::default());
+        let mut out = AeroOutputs::default();
+        aero.forebody_recorded(&fs, a, &Rigid, &mut out.forebody_march)
+            .unwrap();
+        assert!(!out.forebody_march.panels.is_empty());
+        assert_eq!(forces(&aero, &fs, a, &mut out), fresh(a), "matching record");
+        assert_eq!(forces(&aero, &fs, b, &mut out), fresh(b), "stale record");
+    }
 }

@@ -14,7 +14,9 @@
 //! The slow submodels (TPS conduction and the eigen-solution) are not stepped here: the plant
 //! sees their latest results through [`SlowState`].
 
-use crate::model::aero::{Aero, AeroInputs, AeroOutputs, PistonTheory, WallTemperature};
+use crate::model::aero::{
+    Aero, AeroInputs, AeroOutputs, ForebodyMarch, PistonTheory, WallTemperature,
+};
 use crate::model::atmosphere::{us76, Atmosphere};
 use crate::model::dynamics::{rigid_derivatives, rigid_index, Loads, RigidState, RIGID_STATES};
 use crate::model::error::{ModelError, ModelResult};
@@ -210,7 +212,13 @@ impl Plant {
 
 impl Vehicle {
     /// Steps 1-4 of the evaluation and the engine's inputs.
-    fn front(&self, slow: &SlowState, x: &[f64], controls: &Controls) -> ModelResult<Front> {
+    fn front(
+        &self,
+        slow: &SlowState,
+        x: &[f64],
+        controls: &Controls,
+        march: Option<&mut ForebodyMarch>,
+    ) -> ModelResult<Front> {
         let (plant, layout, opts) = (&self.plant, &self.layout, &self.opts);
         let rigid = RigidState::read(x);
         check_envelope(&rigid)?;
@@ -226,7 +234,12 @@ impl Vehicle {
             eta: &x[layout.eta()],
             eta_dot: &x[layout.eta_dot()],
         };
-        let forebody = plant.aero.forebody(&freestream, alpha, &deformation)?;
+        let forebody = match march {
+            Some(r) => plant
+                .aero
+                .forebody_recorded(&freestream, alpha, &deformation, r)?,
+            None => plant.aero.forebody(&freestream, alpha, &deformation)?,
+        };
         let geometry = plant.engine_geometry(mass.cg_station_m, &deformation);
         let duct_state = layout
             .duct()
@@ -261,7 +274,7 @@ impl Vehicle {
         x: &[f64],
         controls: &Controls,
     ) -> ModelResult<[f64; 3]> {
-        let f = self.front(slow, x, controls)?;
+        let f = self.front(slow, x, controls, None)?;
         self.plant.engine.duct_equilibrium(&f.engine_in)
     }
 
@@ -277,7 +290,7 @@ impl Vehicle {
         scratch: &mut Scratch,
     ) -> ModelResult<Detail> {
         let (plant, layout, opts) = (&self.plant, &self.layout, &self.opts);
-        let f = self.front(slow, x, controls)?;
+        let f = self.front(slow, x, controls, Some(&mut scratch.aero.forebody_march))?;
         let modes = &slow.modes;
         let deformation = ModalDeformation {
             modes,
