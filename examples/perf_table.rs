@@ -4,15 +4,24 @@
 //! (median of 3 runs) and the error against classical RK4 at `integrator_step` 5e-4 (largest
 //! deviation at the common 0.1 s points, relative to the reference's excursion), and the
 //! initialization time (instantiate to the end of initialization, trim included, median of 7).
-//! Not yet here: the cost per evaluation and the scaling exponents in modes and TPS nodes
-//! (`benches/thermal.rs` prints the TPS one).
+//! Also: the cost of one derivative evaluation (in-process, at the trim), the per-evaluation
+//! cost against the retained modes (1 to 10) and the cost of a 1 s TPS step against the nodes per
+//! layer (32 to 256), each with its fitted exponent, and the machine (CPU model, logical cores).
+//! The README's "Performance" table is this program's output.
 
 #[path = "../tests/support/fmu.rs"]
 mod fmu;
 
 use fmu::{Fmu, OK};
 use std::time::Instant;
-use HypersonicVehicle::model::config::DEFAULT_VEHICLE_JSON;
+use HypersonicVehicle::model::aero::PistonTheory;
+use HypersonicVehicle::model::config::{parse, DEFAULT_VEHICLE_JSON};
+use HypersonicVehicle::model::constants::W_M2_PER_BTU_FT2_S;
+use HypersonicVehicle::model::thermal::{ConstantFlux, Thermal};
+use HypersonicVehicle::model::vehicle::coupling::SlowModels;
+use HypersonicVehicle::model::vehicle::plant::{
+    Controls, Layout, Plant, PlantOptions, Scratch, SlowState, Vehicle,
+};
 use HypersonicVehicle::model::vehicle::{default_scenario, Inputs, Simulation};
 
 const STOP_S: f64 = 20.0;
@@ -86,6 +95,89 @@ fn evaluation_cost_s() -> f64 {
     )
 }
 
+/// One evaluation of the vehicle with `modes` retained modes (s, median of 9 batches), at the
+/// default trim's flight condition and controls (from the 3-mode simulation `x3`, `ctl`), the
+/// modal coordinates at rest. The FMU reports 3 modes at most; the plant takes up to 10.
+fn evaluation_cost_with_modes_s(modes: usize, x3: &[f64], ctl: &Controls) -> f64 {
+    let mut doc = parse(DEFAULT_VEHICLE_JSON).expect("config");
+    doc["structure"]["retained_modes"] = serde_json::json!(modes);
+    let plant = Plant::from_config(&doc).expect("plant");
+    let models = SlowModels::new(&plant, 300.0, x3[Layout::FUEL], 0.0);
+    let mut slow = SlowState {
+        modes: Default::default(),
+        wall: models.wall(&plant),
+        resolve: Default::default(),
+    };
+    models
+        .solve_modes_in_force(&plant, &mut slow, false)
+        .expect("modes");
+    let layout = Layout { modes, duct: false };
+    let vehicle = Vehicle {
+        plant,
+        opts: PlantOptions {
+            piston: PistonTheory::Linear,
+            dynamic_propulsion: false,
+            constant_mass: false,
+            piston_reference_m_s: None,
+        },
+        layout,
+    };
+    let mut x = vec![0.0; layout.len()];
+    x[..=Layout::FUEL].copy_from_slice(&x3[..=Layout::FUEL]);
+    let (mut dx, mut scratch) = (vec![0.0; x.len()], Scratch::default());
+    median(
+        (0..9)
+            .map(|_| {
+                let t0 = Instant::now();
+                for _ in 0..EVALS_PER_BATCH {
+                    let d = vehicle.derivatives(&slow, &x, ctl, &mut dx, &mut scratch);
+                    std::hint::black_box(d.expect("eval"));
+                }
+                t0.elapsed().as_secs_f64() / EVALS_PER_BATCH as f64
+            })
+            .collect(),
+    )
+}
+
+/// A 1 s step of one TPS station with `n` nodes per layer under seed 000's case-1 flux (s,
+/// median of 7), the default scheme.
+fn tps_step_cost_s(n: usize) -> f64 {
+    let mut doc = parse(DEFAULT_VEHICLE_JSON).expect("config");
+    let t = &mut doc["thermal"];
+    t["stations"] = serde_json::json!([{ "surface": "lower", "station_ft": 50.0 }]);
+    t["min_stable_step_s"] = serde_json::json!(1e-9);
+    for l in 0..3 {
+        t["layers"][l]["nodes"] = serde_json::json!(n);
+    }
+    let th = Thermal::from_config(&doc).expect("thermal");
+    let heating = ConstantFlux(15.0 * W_M2_PER_BTU_FT2_S);
+    let mut warm = th.initial_state(300.0);
+    th.step(&mut warm, 60.0, &heating).expect("warm-up");
+    median(
+        (0..7)
+            .map(|_| {
+                let mut st = warm.clone();
+                let t0 = Instant::now();
+                std::hint::black_box(th.step(&mut st, 1.0, &heating).expect("step"));
+                t0.elapsed().as_secs_f64()
+            })
+            .collect(),
+    )
+}
+
+/// Least-squares slope of ln(cost) against ln(size).
+fn exponent(points: &[(usize, f64)]) -> f64 {
+    let p: Vec<(f64, f64)> = points
+        .iter()
+        .map(|(n, c)| ((*n as f64).ln(), c.ln()))
+        .collect();
+    let k = p.len() as f64;
+    let mx = p.iter().map(|q| q.0).sum::<f64>() / k;
+    let my = p.iter().map(|q| q.1).sum::<f64>() / k;
+    p.iter().map(|q| (q.0 - mx) * (q.1 - my)).sum::<f64>()
+        / p.iter().map(|q| (q.0 - mx).powi(2)).sum::<f64>()
+}
+
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
@@ -129,6 +221,32 @@ fn main() {
         "one derivative evaluation (default fidelity, at the trim): {:.2} us",
         evaluation_cost_s() * 1e6
     );
+    let sim = Simulation::new(DEFAULT_VEHICLE_JSON, &default_scenario(), 0.0).expect("trim");
+    let o = sim.outputs();
+    let ctl = Controls {
+        elevator_rad: o.elevator,
+        canard_rad: 0.0,
+        equivalence_ratio: o.equivalence_ratio,
+        diffuser_area_ratio: o.diffuser_area_ratio,
+        gust_up_m_s: 0.0,
+    };
+    let modes: Vec<(usize, f64)> = (1..=10)
+        .map(|n| (n, evaluation_cost_with_modes_s(n, sim.state(), &ctl)))
+        .collect();
+    print!("evaluation cost against retained modes (us):");
+    for (n, c) in &modes {
+        print!(" {n}: {:.1}", c * 1e6);
+    }
+    println!("; exponent {:.2}", exponent(&modes));
+    let tps: Vec<(usize, f64)> = [32, 64, 128, 256]
+        .iter()
+        .map(|&n| (n, tps_step_cost_s(n)))
+        .collect();
+    print!("TPS 1 s step of one station against nodes per layer (us):");
+    for (n, c) in &tps {
+        print!(" {n}: {:.0}", c * 1e6);
+    }
+    println!("; exponent {:.2}", exponent(&tps));
     let (_, reference) = run(0.01, Some(REFERENCE_STEP_S));
     let excursion: Vec<f64> = (0..COMPARED.len())
         .map(|j| {

@@ -71,9 +71,8 @@ impl Panel {
         }
     }
 
-    /// Outward normal (s, z).
-    pub fn normal(&self) -> (f64, f64) {
-        let (sn, cs) = self.sigma.sin_cos();
+    /// Outward normal (s, z), from `(sin, cos)` of the inclination `sigma`.
+    pub fn normal(&self, (sn, cs): (f64, f64)) -> (f64, f64) {
         if self.upper {
             (sn, -cs)
         } else {
@@ -100,7 +99,8 @@ impl Aero {
         st: &FlowState,
     ) -> ModelResult<PanelForce> {
         let inp = ctx.inp;
-        let (ns, nz) = p.normal();
+        let sin_cos = p.sigma.sin_cos();
+        let (ns, nz) = p.normal(sin_cos);
         // steady: gauge pressure on the outward normal
         let dp_s = st.p_pa - inp.freestream.p_pa;
         let steady = (-dp_s * p.len_m * ns, -dp_s * p.len_m * nz);
@@ -124,7 +124,7 @@ impl Aero {
         let viscous = if self.options.viscous {
             let t_w = inp.wall.t_wall_k(p.upper, p.s_m);
             let tau = panel_mean_shear_pa(st, p.run_factor, t_w, &self.bl)?;
-            let (sn, cs) = p.sigma.sin_cos();
+            let (sn, cs) = sin_cos;
             (tau * p.len_m * cs, tau * p.len_m * sn)
         } else {
             (0.0, 0.0)
