@@ -201,7 +201,10 @@ fn main() {
         return;
     }
     let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
-    println!("machine: {cpu}, {cores} logical cores (shared: medians of several runs)");
+    println!(
+        "* machine: {cpu}, {cores} logical cores, shared with other work (medians of several \
+         runs)"
+    );
     let init = median(
         (0..7)
             .map(|_| {
@@ -214,11 +217,13 @@ fn main() {
             .collect(),
     );
     println!(
-        "initialization (instantiate .. exitInitializationMode, trim included): {:.2} ms",
+        "* initialization (fmi2Instantiate to the end of fmi2ExitInitializationMode, trim \
+         included): {:.2} ms",
         init * 1e3
     );
     println!(
-        "one derivative evaluation (default fidelity, at the trim): {:.2} us",
+        "* one derivative evaluation of the coupled vehicle (default fidelity, at the trim): \
+         {:.1} us",
         evaluation_cost_s() * 1e6
     );
     let sim = Simulation::new(DEFAULT_VEHICLE_JSON, &default_scenario(), 0.0).expect("trim");
@@ -233,20 +238,21 @@ fn main() {
     let modes: Vec<(usize, f64)> = (1..=10)
         .map(|n| (n, evaluation_cost_with_modes_s(n, sim.state(), &ctl)))
         .collect();
-    print!("evaluation cost against retained modes (us):");
+    print!("* one evaluation against the retained modes (us):");
     for (n, c) in &modes {
         print!(" {n}: {:.1}", c * 1e6);
     }
-    println!("; exponent {:.2}", exponent(&modes));
+    println!("; fitted exponent {:.2}", exponent(&modes));
     let tps: Vec<(usize, f64)> = [32, 64, 128, 256]
         .iter()
         .map(|&n| (n, tps_step_cost_s(n)))
         .collect();
-    print!("TPS 1 s step of one station against nodes per layer (us):");
+    print!("* 1 s TPS step of one station against the nodes per layer (us):");
     for (n, c) in &tps {
         print!(" {n}: {:.0}", c * 1e6);
     }
-    println!("; exponent {:.2}", exponent(&tps));
+    println!("; fitted exponent {:.2}", exponent(&tps));
+    println!();
     let (_, reference) = run(0.01, Some(REFERENCE_STEP_S));
     let excursion: Vec<f64> = (0..COMPARED.len())
         .map(|j| {
@@ -259,6 +265,7 @@ fn main() {
         print!(" {n} error / excursion |");
     }
     println!();
+    println!("|---|---|{}", "---|".repeat(COMPARED.len()));
     for h in [0.005, 0.01, 0.02, 0.05, 0.1] {
         let mut rows = Vec::new();
         let times: Vec<f64> = (0..3)
