@@ -200,6 +200,14 @@ fn main() {
         );
         return;
     }
+    if std::env::args().any(|a| a == "--initializations") {
+        // For a profiler: 20 in-process initializations (trim included).
+        for _ in 0..20 {
+            let s = Simulation::new(DEFAULT_VEHICLE_JSON, &default_scenario(), 0.0);
+            std::hint::black_box(s.expect("trim"));
+        }
+        return;
+    }
     let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
     println!(
         "* machine: {cpu}, {cores} logical cores, shared with other work (medians of several \
@@ -226,7 +234,14 @@ fn main() {
          {:.1} us",
         evaluation_cost_s() * 1e6
     );
-    let sim = Simulation::new(DEFAULT_VEHICLE_JSON, &default_scenario(), 0.0).expect("trim");
+    let mut sim = Simulation::new(DEFAULT_VEHICLE_JSON, &default_scenario(), 0.0).expect("trim");
+    if let Some((_, msg)) = sim
+        .drain_events()
+        .into_iter()
+        .find(|(_, m)| m.starts_with("trim converged"))
+    {
+        println!("* {msg}");
+    }
     let o = sim.outputs();
     let ctl = Controls {
         elevator_rad: o.elevator,

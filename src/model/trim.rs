@@ -1,6 +1,12 @@
 //! A damped Newton solver for square nonlinear systems with a finite-difference Jacobian, used to
 //! trim the vehicle (angle of attack, elevator, equivalence ratio and static modal deflections for
 //! steady level flight). Plain numerics: the vehicle supplies the residual function.
+//!
+//! With [`NewtonOptions::broyden`] the Jacobian is differenced once and then corrected after each
+//! accepted step by Broyden's rank-one update (Dennis and Schnabel, Numerical Methods for
+//! Unconstrained Optimization and Nonlinear Equations, 8.1, in the variables divided by their
+//! scales), one residual evaluation per step instead of 2n + 1; it is differenced afresh when a
+//! step fails to cut the residual by `BROYDEN_MIN_REDUCTION`.
 
 use crate::model::error::{ModelError, ModelResult};
 use nalgebra::{DMatrix, DVector};
@@ -14,7 +20,13 @@ pub struct NewtonOptions {
     pub max_iterations: usize,
     /// Relative finite-difference perturbation (times the unknown's scale).
     pub fd_step: f64,
+    /// Broyden updates of the Jacobian between finite-difference ones (see the module doc).
+    pub broyden: bool,
 }
+
+/// A Broyden step must leave at most this fraction of the residual, else the Jacobian is
+/// differenced again (superlinear convergence cuts it far more; a stale Jacobian does not).
+const BROYDEN_MIN_REDUCTION: f64 = 0.5;
 
 impl Default for NewtonOptions {
     fn default() -> Self {
@@ -22,6 +34,7 @@ impl Default for NewtonOptions {
             tolerance: 1e-10,
             max_iterations: 60,
             fd_step: 1e-6,
+            broyden: false,
         }
     }
 }
@@ -55,7 +68,8 @@ pub fn solve(
     f(&x, &mut r)?;
     let mut rn = norm_inf(&r);
     let mut jac = DMatrix::<f64>::zeros(n, n);
-    let mut rp = vec![0.0; n];
+    // Whether `jac` holds a Jacobian, and whether it was differenced at the present `x`.
+    let (mut have_jac, mut fresh) = (false, false);
     for it in 0..opts.max_iterations {
         if rn < opts.tolerance {
             return Ok(NewtonSolution {
@@ -64,25 +78,22 @@ pub fn solve(
                 iterations: it,
             });
         }
-        for j in 0..n {
-            let h = opts.fd_step * scale[j];
-            let mut xp = x.clone();
-            xp[j] += h;
-            f(&xp, &mut rp)?;
-            let mut xm = x.clone();
-            xm[j] -= h;
-            let mut rm = vec![0.0; n];
-            f(&xm, &mut rm)?;
-            for i in 0..n {
-                jac[(i, j)] = (rp[i] - rm[i]) / (2.0 * h);
-            }
+        if !(opts.broyden && have_jac) {
+            difference(&mut f, &x, scale, opts, &mut jac)?;
+            (have_jac, fresh) = (true, true);
         }
         let rhs = DVector::from_column_slice(&r);
-        let dx = jac.clone().lu().solve(&(-rhs)).ok_or_else(|| {
-            ModelError::NoConvergence(format!("trim Jacobian is singular at iteration {it}"))
-        })?;
+        let Some(dx) = jac.clone().lu().solve(&(-rhs)) else {
+            if opts.broyden && !fresh {
+                have_jac = false; // an updated Jacobian went singular: difference it
+                continue;
+            }
+            return Err(ModelError::NoConvergence(format!(
+                "trim Jacobian is singular at iteration {it}"
+            )));
+        };
         let mut lambda = 1.0;
-        let mut accepted = false;
+        let mut accepted = None;
         for _ in 0..30 {
             let xt: Vec<f64> = x
                 .iter()
@@ -93,20 +104,32 @@ pub fn solve(
             if f(&xt, &mut rt).is_ok() {
                 let rtn = norm_inf(&rt);
                 if rtn < rn || rtn < opts.tolerance {
-                    x = xt;
-                    r = rt;
-                    rn = rtn;
-                    accepted = true;
+                    accepted = Some((xt, rt, rtn));
                     break;
                 }
             }
             lambda *= 0.5;
         }
-        if !accepted {
+        let Some((xt, rt, rtn)) = accepted else {
+            if opts.broyden && !fresh {
+                have_jac = false;
+                continue;
+            }
             return Err(ModelError::NoConvergence(format!(
                 "trim line search failed at iteration {it} with residual {rn:.3e}"
             )));
+        };
+        if opts.broyden {
+            if rtn > BROYDEN_MIN_REDUCTION * rn {
+                have_jac = false;
+            } else {
+                broyden_update(&mut jac, &x, &xt, &r, &rt, scale);
+            }
+            fresh = false;
         }
+        x = xt;
+        r = rt;
+        rn = rtn;
     }
     if rn < opts.tolerance {
         Ok(NewtonSolution {
@@ -119,6 +142,58 @@ pub fn solve(
             "trim did not converge in {} iterations (residual {rn:.3e})",
             opts.max_iterations
         )))
+    }
+}
+
+/// The Jacobian of `f` at `x` by central differences into `jac`.
+fn difference(
+    f: &mut impl FnMut(&[f64], &mut [f64]) -> ModelResult<()>,
+    x: &[f64],
+    scale: &[f64],
+    opts: &NewtonOptions,
+    jac: &mut DMatrix<f64>,
+) -> ModelResult<()> {
+    let n = x.len();
+    let mut rp = vec![0.0; n];
+    for j in 0..n {
+        let h = opts.fd_step * scale[j];
+        let mut xp = x.to_vec();
+        xp[j] += h;
+        f(&xp, &mut rp)?;
+        let mut xm = x.to_vec();
+        xm[j] -= h;
+        let mut rm = vec![0.0; n];
+        f(&xm, &mut rm)?;
+        for i in 0..n {
+            jac[(i, j)] = (rp[i] - rm[i]) / (2.0 * h);
+        }
+    }
+    Ok(())
+}
+
+/// Broyden's rank-one correction of `jac` for the step from `x0` (residual `r0`) to `x1` (`r1`),
+/// in the variables divided by `scale`: J += (y - J s) (s / scale^2)^T / |s / scale|^2.
+fn broyden_update(
+    jac: &mut DMatrix<f64>,
+    x0: &[f64],
+    x1: &[f64],
+    r0: &[f64],
+    r1: &[f64],
+    scale: &[f64],
+) {
+    let n = x0.len();
+    let s: Vec<f64> = x1.iter().zip(x0).map(|(a, b)| a - b).collect();
+    let w: Vec<f64> = s.iter().zip(scale).map(|(si, c)| si / (c * c)).collect();
+    let ss: f64 = s.iter().zip(&w).map(|(a, b)| a * b).sum();
+    if !(ss > 0.0 && ss.is_finite()) {
+        return;
+    }
+    for i in 0..n {
+        let js: f64 = (0..n).map(|j| jac[(i, j)] * s[j]).sum();
+        let resid = (r1[i] - r0[i]) - js;
+        for j in 0..n {
+            jac[(i, j)] += resid * w[j] / ss;
+        }
     }
 }
 
@@ -141,6 +216,42 @@ mod tests {
         )
         .unwrap();
         assert!((sol.x[0] - 1.0).abs() < 1e-9 && (sol.x[1] - 1.0).abs() < 1e-9);
+    }
+
+    /// Broyden's updates reach the same root (analytic: x = 0 solves
+    /// exp(x_i) - 1 + 0.1 sum_j x_j = 0) with fewer residual evaluations than Newton's
+    /// differenced Jacobians.
+    #[test]
+    fn analytic_broyden_finds_known_root_with_fewer_evaluations() {
+        const ROOT_TOL: f64 = 1e-9;
+        let run = |broyden| {
+            let mut calls = 0;
+            let sol = solve(
+                |x, r| {
+                    calls += 1;
+                    let sum: f64 = x.iter().sum();
+                    for (ri, xi) in r.iter_mut().zip(x) {
+                        *ri = xi.exp() - 1.0 + 0.1 * sum;
+                    }
+                    Ok(())
+                },
+                &[0.5, -0.3, 0.4],
+                &[1.0; 3],
+                &NewtonOptions {
+                    tolerance: 1e-12,
+                    broyden,
+                    ..NewtonOptions::default()
+                },
+            )
+            .unwrap();
+            assert!(sol.x.iter().all(|x| x.abs() < ROOT_TOL), "{:?}", sol.x);
+            calls
+        };
+        let (newton, broyden) = (run(false), run(true));
+        assert!(
+            broyden < newton,
+            "Broyden {broyden} vs Newton {newton} evaluations"
+        );
     }
 
     #[test]

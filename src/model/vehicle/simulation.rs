@@ -281,8 +281,8 @@ impl Simulation {
         self.events.push((
             EventLevel::Info,
             format!(
-                "trim converged in {} Newton iterations, residual {:.3e}",
-                t.iterations, t.residual
+                "trim converged in {} iterations ({} evaluations), residual {:.3e}",
+                t.iterations, t.evaluations, t.residual
             ),
         ));
         Ok(())

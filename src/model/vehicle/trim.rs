@@ -30,6 +30,8 @@ pub struct Trim {
     /// Largest scaled residual.
     pub residual: f64,
     pub iterations: usize,
+    /// Residual evaluations (each one derivative evaluation of the vehicle), all starts.
+    pub evaluations: usize,
 }
 
 /// The limits a trim must respect.
@@ -57,7 +59,9 @@ pub fn solve(
     let mut scratch = Scratch::default();
     let mut dx = vec![0.0; layout.len()];
     let mut x = base.to_vec();
+    let mut evaluations = 0usize;
     let mut residual = |u: &[f64], r: &mut [f64]| -> ModelResult<()> {
+        evaluations += 1;
         x.copy_from_slice(base);
         x[Layout::ALPHA] = u[0];
         x[Layout::Q] = 0.0;
@@ -80,8 +84,10 @@ pub fn solve(
         }
         Ok(())
     };
+    // Broyden updates between differenced Jacobians: about 20 evaluations instead of 53.
     let options = NewtonOptions {
         tolerance: TRIM_TOLERANCE,
+        broyden: true,
         ..NewtonOptions::default()
     };
     let mut first_error = None;
@@ -127,5 +133,6 @@ pub fn solve(
         eta: u[3..].to_vec(),
         residual: sol.residual,
         iterations: sol.iterations,
+        evaluations,
     })
 }
