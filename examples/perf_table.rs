@@ -4,14 +4,25 @@
 //! (median of 3 runs) and the error against classical RK4 at `integrator_step` 5e-4 (largest
 //! deviation at the common 0.1 s points, relative to the reference's excursion), and the
 //! initialization time (instantiate to the end of initialization, trim included, median of 7).
-//! Not yet here: the cost per evaluation and the scaling exponents in modes and TPS nodes
-//! (`benches/thermal.rs` prints the TPS one).
+//! Also: the cost of one derivative evaluation (in-process, at the trim), the per-evaluation
+//! cost against the retained modes (1 to 10) and the cost of a 1 s TPS step against the nodes per
+//! layer (32 to 256), each with its fitted exponent, and the machine (CPU model, logical cores).
+//! The README's "Performance" table is this program's output.
 
 #[path = "../tests/support/fmu.rs"]
 mod fmu;
 
 use fmu::{Fmu, OK};
 use std::time::Instant;
+use HypersonicVehicle::model::aero::PistonTheory;
+use HypersonicVehicle::model::config::{parse, DEFAULT_VEHICLE_JSON};
+use HypersonicVehicle::model::constants::W_M2_PER_BTU_FT2_S;
+use HypersonicVehicle::model::thermal::{ConstantFlux, Thermal};
+use HypersonicVehicle::model::vehicle::coupling::SlowModels;
+use HypersonicVehicle::model::vehicle::plant::{
+    Controls, Layout, Plant, PlantOptions, Scratch, SlowState, Vehicle,
+};
+use HypersonicVehicle::model::vehicle::{default_scenario, Inputs, Simulation};
 
 const STOP_S: f64 = 20.0;
 const REFERENCE_STEP_S: f64 = 5e-4;
@@ -63,6 +74,110 @@ fn run(h: f64, integrator_step: Option<f64>) -> (f64, Vec<Vec<f64>>) {
     (t0.elapsed().as_secs_f64(), rows)
 }
 
+/// Evaluations per timed batch of [`evaluation_cost_s`].
+const EVALS_PER_BATCH: usize = 2000;
+
+/// One derivative evaluation of the coupled vehicle at the trim, default fidelity (s): median
+/// over 9 batches.
+fn evaluation_cost_s() -> f64 {
+    let mut sim = Simulation::new(DEFAULT_VEHICLE_JSON, &default_scenario(), 0.0).expect("trim");
+    let inputs = Inputs::default();
+    median(
+        (0..9)
+            .map(|_| {
+                let t0 = Instant::now();
+                for _ in 0..EVALS_PER_BATCH {
+                    std::hint::black_box(sim.state_derivative(&inputs).expect("eval"));
+                }
+                t0.elapsed().as_secs_f64() / EVALS_PER_BATCH as f64
+            })
+            .collect(),
+    )
+}
+
+/// One evaluation of the vehicle with `modes` retained modes (s, median of 9 batches), at the
+/// default trim's flight condition and controls (from the 3-mode simulation `x3`, `ctl`), the
+/// modal coordinates at rest. The FMU reports 3 modes at most; the plant takes up to 10.
+fn evaluation_cost_with_modes_s(modes: usize, x3: &[f64], ctl: &Controls) -> f64 {
+    let mut doc = parse(DEFAULT_VEHICLE_JSON).expect("config");
+    doc["structure"]["retained_modes"] = serde_json::json!(modes);
+    let plant = Plant::from_config(&doc).expect("plant");
+    let models = SlowModels::new(&plant, 300.0, x3[Layout::FUEL], 0.0);
+    let mut slow = SlowState {
+        modes: Default::default(),
+        wall: models.wall(&plant),
+        resolve: Default::default(),
+    };
+    models
+        .solve_modes_in_force(&plant, &mut slow, false)
+        .expect("modes");
+    let layout = Layout { modes, duct: false };
+    let vehicle = Vehicle {
+        plant,
+        opts: PlantOptions {
+            piston: PistonTheory::Linear,
+            dynamic_propulsion: false,
+            constant_mass: false,
+            piston_reference_m_s: None,
+        },
+        layout,
+    };
+    let mut x = vec![0.0; layout.len()];
+    x[..=Layout::FUEL].copy_from_slice(&x3[..=Layout::FUEL]);
+    let (mut dx, mut scratch) = (vec![0.0; x.len()], Scratch::default());
+    median(
+        (0..9)
+            .map(|_| {
+                let t0 = Instant::now();
+                for _ in 0..EVALS_PER_BATCH {
+                    let d = vehicle.derivatives(&slow, &x, ctl, &mut dx, &mut scratch);
+                    std::hint::black_box(d.expect("eval"));
+                }
+                t0.elapsed().as_secs_f64() / EVALS_PER_BATCH as f64
+            })
+            .collect(),
+    )
+}
+
+/// A 1 s step of one TPS station with `n` nodes per layer under seed 000's case-1 flux (s,
+/// median of 7), the default scheme.
+fn tps_step_cost_s(n: usize) -> f64 {
+    let mut doc = parse(DEFAULT_VEHICLE_JSON).expect("config");
+    let t = &mut doc["thermal"];
+    t["stations"] = serde_json::json!([{ "surface": "lower", "station_ft": 50.0 }]);
+    t["min_stable_step_s"] = serde_json::json!(1e-9);
+    for l in 0..3 {
+        t["layers"][l]["nodes"] = serde_json::json!(n);
+    }
+    let th = Thermal::from_config(&doc).expect("thermal");
+    let heating = ConstantFlux(15.0 * W_M2_PER_BTU_FT2_S);
+    let mut warm = th.initial_state(300.0);
+    th.step(&mut warm, 60.0, &heating).expect("warm-up");
+    median(
+        (0..7)
+            .map(|_| {
+                let mut st = warm.clone();
+                let t0 = Instant::now();
+                std::hint::black_box(th.step(&mut st, 1.0, &heating).expect("step"));
+                t0.elapsed().as_secs_f64()
+            })
+            .collect(),
+    )
+}
+
+/// Least-squares slope of ln(cost) against ln(size).
+fn exponent(points: &[(usize, f64)]) -> f64 {
+    let p: Vec<(f64, f64)> = points
+        .iter()
+        .map(|(n, c)| ((*n as f64).ln(), c.ln()))
+        .collect();
+    let k = p.len() as f64;
+    let mx = p.iter().map(|q| q.0).sum::<f64>() / k;
+    let my = p.iter().map(|q| q.1).sum::<f64>() / k;
+    p.iter().map(|q| (q.0 - mx) * (q.1 - my)).sum::<f64>()
+        / p.iter().map(|q| (q.0 - mx).powi(2)).sum::<f64>()
+}
+
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
@@ -77,8 +192,27 @@ fn main() {
                 .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string())
         })
         .unwrap_or_else(|| "unknown CPU".into());
+    if std::env::args().any(|a| a == "--evaluations") {
+        // For a profiler: only the evaluation loop.
+        println!(
+            "one derivative evaluation: {:.2} us",
+            evaluation_cost_s() * 1e6
+        );
+        return;
+    }
+    if std::env::args().any(|a| a == "--initializations") {
+        // For a profiler: 20 in-process initializations (trim included).
+        for _ in 0..20 {
+            let s = Simulation::new(DEFAULT_VEHICLE_JSON, &default_scenario(), 0.0);
+            std::hint::black_box(s.expect("trim"));
+        }
+        return;
+    }
     let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
-    println!("machine: {cpu}, {cores} logical cores (shared: medians of several runs)");
+    println!(
+        "* machine: {cpu}, {cores} logical cores, shared with other work (medians of several \
+         runs)"
+    );
     let init = median(
         (0..7)
             .map(|_| {
@@ -91,9 +225,49 @@ fn main() {
             .collect(),
     );
     println!(
-        "initialization (instantiate .. exitInitializationMode, trim included): {:.2} ms",
+        "* initialization (fmi2Instantiate to the end of fmi2ExitInitializationMode, trim \
+         included): {:.2} ms",
         init * 1e3
     );
+    println!(
+        "* one derivative evaluation of the coupled vehicle (default fidelity, at the trim): \
+         {:.1} us",
+        evaluation_cost_s() * 1e6
+    );
+    let mut sim = Simulation::new(DEFAULT_VEHICLE_JSON, &default_scenario(), 0.0).expect("trim");
+    if let Some((_, msg)) = sim
+        .drain_events()
+        .into_iter()
+        .find(|(_, m)| m.starts_with("trim converged"))
+    {
+        println!("* {msg}");
+    }
+    let o = sim.outputs();
+    let ctl = Controls {
+        elevator_rad: o.elevator,
+        canard_rad: 0.0,
+        equivalence_ratio: o.equivalence_ratio,
+        diffuser_area_ratio: o.diffuser_area_ratio,
+        gust_up_m_s: 0.0,
+    };
+    let modes: Vec<(usize, f64)> = (1..=10)
+        .map(|n| (n, evaluation_cost_with_modes_s(n, sim.state(), &ctl)))
+        .collect();
+    print!("* one evaluation against the retained modes (us):");
+    for (n, c) in &modes {
+        print!(" {n}: {:.1}", c * 1e6);
+    }
+    println!("; fitted exponent {:.2}", exponent(&modes));
+    let tps: Vec<(usize, f64)> = [32, 64, 128, 256]
+        .iter()
+        .map(|&n| (n, tps_step_cost_s(n)))
+        .collect();
+    print!("* 1 s TPS step of one station against the nodes per layer (us):");
+    for (n, c) in &tps {
+        print!(" {n}: {:.0}", c * 1e6);
+    }
+    println!("; fitted exponent {:.2}", exponent(&tps));
+    println!();
     let (_, reference) = run(0.01, Some(REFERENCE_STEP_S));
     let excursion: Vec<f64> = (0..COMPARED.len())
         .map(|j| {
@@ -106,6 +280,7 @@ fn main() {
         print!(" {n} error / excursion |");
     }
     println!();
+    println!("|---|---|{}", "---|".repeat(COMPARED.len()));
     for h in [0.005, 0.01, 0.02, 0.05, 0.1] {
         let mut rows = Vec::new();
         let times: Vec<f64> = (0..3)
