@@ -26,7 +26,6 @@
 
 use crate::model::dynamics::rigid_index;
 use crate::model::error::{ModelError, ModelResult};
-use nalgebra::DMatrix;
 
 mod phi;
 
@@ -78,6 +77,11 @@ pub struct PhiCache {
     dxc: Vec<f64>,
     xp: Vec<f64>,
     fp: Vec<f64>,
+    /// f at the refresh point.
+    f0: Vec<f64>,
+    /// h L, and the matrix functions' workspace.
+    hl: Vec<f64>,
+    work: phi::PhiWork,
 }
 
 impl EtdState {
@@ -119,6 +123,16 @@ impl EtdState {
 
     /// Shifts the history by one step: `x` (with `fx`) becomes the previous point.
     fn push_history(&mut self, x: &[f64], fx: &[f64], h: f64) {
+        // All four buffers at full size from the first step on: the swaps below then never
+        // meet a vector that has to grow (no allocation in later steps).
+        for v in [
+            &mut self.x_prev,
+            &mut self.f_prev,
+            &mut self.x_prev2,
+            &mut self.f_prev2,
+        ] {
+            v.reserve(x.len().saturating_sub(v.len()));
+        }
         std::mem::swap(&mut self.x_prev, &mut self.x_prev2);
         std::mem::swap(&mut self.f_prev, &mut self.f_prev2);
         if self.h_prev != h {
@@ -154,8 +168,13 @@ impl EtdState {
         cache.xp.extend_from_slice(x);
         cache.fp.resize(n, 0.0);
         cache.d.resize(n, 0.0);
-        let mut fx = vec![0.0; n];
-        f(x, &mut fx)?;
+        let mut fx = std::mem::take(&mut cache.f0);
+        fx.resize(n, 0.0);
+        let r = f(x, &mut fx);
+        if let Err(e) = r {
+            cache.f0 = fx;
+            return Err(e);
+        }
         for (j, &xj) in x.iter().enumerate() {
             let delta = JACOBIAN_REL_STEP * xj.abs().max(JACOBIAN_FLOOR);
             // Central differences; one-sided where a side leaves the model's domain (a full
@@ -174,6 +193,7 @@ impl EtdState {
                 };
             }
         }
+        cache.f0 = fx;
         self.x_ref.clear();
         self.x_ref.extend_from_slice(x);
         self.stale = false;
@@ -182,32 +202,30 @@ impl EtdState {
 }
 
 impl PhiCache {
-    /// phi1(hL), phi2(hL), phi3(hL) ([`phi::phi_functions`]).
+    /// phi1(hL), phi2(hL), phi3(hL) ([`phi::phi_functions_into`]).
     fn ensure(&mut self, h: f64, l: &[f64], n: usize) -> ModelResult<()> {
         if self.h == h && self.l == l && self.phi1.len() == n * n {
             return Ok(());
         }
-        let hl = DMatrix::<f64>::from_fn(n, n, |i, j| h * l[i * n + j]);
-        let [_, p1, p2, p3] = phi::phi_functions(&hl);
-        for (phi, p) in [
-            (&mut self.phi1, p1),
-            (&mut self.phi2, p2),
-            (&mut self.phi3, p3),
-        ] {
-            phi.resize(n * n, 0.0);
-            for i in 0..n {
-                for j in 0..n {
-                    phi[i * n + j] = p[(i, j)];
-                }
-            }
-        }
-        if [&self.phi1, &self.phi2, &self.phi3]
-            .iter()
-            .any(|p| p.iter().any(|v| !v.is_finite()))
-        {
+        self.hl.clear();
+        self.hl.extend(l.iter().map(|v| h * v));
+        let w = &mut self.work;
+        let finite = phi::phi_functions_into(&self.hl, n, w)
+            && [&w.p1, &w.p2, &w.p3]
+                .iter()
+                .all(|p| p.iter().all(|v| v.is_finite()));
+        if !finite {
             return Err(ModelError::NoConvergence(
                 "exponential integrator: phi functions of the Jacobian are not finite".into(),
             ));
+        }
+        for (phi, p) in [
+            (&mut self.phi1, &w.p1),
+            (&mut self.phi2, &w.p2),
+            (&mut self.phi3, &w.p3),
+        ] {
+            phi.clear();
+            phi.extend_from_slice(p);
         }
         self.h = h;
         self.l.clear();

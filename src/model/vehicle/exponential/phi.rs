@@ -9,52 +9,123 @@
 //! 4n x 4n block matrix (Higham, Functions of Matrices, 2008, sec. 10.7.4) that costs about 60
 //! times more at n = 15.
 
-use nalgebra::DMatrix;
-
 /// Largest 1-norm of the scaled matrix.
 const SCALED_NORM: f64 = 0.5;
 /// Degree of the Taylor polynomial of phi_3 at the scaled matrix: the first neglected term is
 /// below 0.5^15 / 18! = 4.8e-21 relative to the leading 1/3! (so below round-off).
 const TAYLOR_DEGREE: usize = 14;
 
-/// [e^A, phi_1(A), phi_2(A), phi_3(A)] (all NaN when A is not finite).
-pub fn phi_functions(a: &DMatrix<f64>) -> [DMatrix<f64>; 4] {
-    let n = a.nrows();
+/// The results and scratch of [`phi_functions_into`]: n x n matrices, row-major. Kept between
+/// calls so that a refresh inside a step allocates nothing once the buffers have grown.
+#[derive(Debug, Clone, Default)]
+pub struct PhiWork {
+    /// e^A.
+    pub e: Vec<f64>,
+    pub p1: Vec<f64>,
+    pub p2: Vec<f64>,
+    pub p3: Vec<f64>,
+    x: Vec<f64>,
+    t: Vec<f64>,
+    u: Vec<f64>,
+}
+
+/// `out = a b` (n x n, row-major).
+fn mul(a: &[f64], b: &[f64], n: usize, out: &mut [f64]) {
+    for i in 0..n {
+        let row = &a[i * n..(i + 1) * n];
+        for j in 0..n {
+            out[i * n + j] = row.iter().enumerate().map(|(k, v)| v * b[k * n + j]).sum();
+        }
+    }
+}
+
+/// `m += c I`.
+fn add_identity(m: &mut [f64], n: usize, c: f64) {
+    for i in 0..n {
+        m[i * n + i] += c;
+    }
+}
+
+/// e^A, phi_1(A), phi_2(A), phi_3(A) of the n x n row-major `a` into `w`; false (results
+/// undefined) when `a` is not finite.
+pub fn phi_functions_into(a: &[f64], n: usize, w: &mut PhiWork) -> bool {
+    let nn = n * n;
+    for v in [
+        &mut w.e, &mut w.p1, &mut w.p2, &mut w.p3, &mut w.x, &mut w.t, &mut w.u,
+    ] {
+        v.resize(nn, 0.0);
+    }
     let norm = (0..n)
-        .map(|j| a.column(j).iter().map(|v| v.abs()).sum::<f64>())
+        .map(|j| (0..n).map(|i| a[i * n + j].abs()).sum::<f64>())
         .fold(0.0, f64::max);
     if !norm.is_finite() {
-        return std::array::from_fn(|_| DMatrix::from_element(n, n, f64::NAN));
+        return false;
     }
     let s = if norm > SCALED_NORM {
         (norm / SCALED_NORM).log2().ceil() as i32
     } else {
         0
     };
-    let x = a * 0.5f64.powi(s);
-    let id = DMatrix::<f64>::identity(n, n);
+    let scale = 0.5f64.powi(s);
+    for (x, v) in w.x.iter_mut().zip(a) {
+        *x = v * scale;
+    }
     // Horner for phi_3, then phi_k = I / k! + X phi_{k+1} down to phi_0 = e^X.
     let inv_fact = |k: usize| 1.0 / (1..=k).map(|i| i as f64).product::<f64>();
-    let mut p3 = &id * inv_fact(TAYLOR_DEGREE + 3);
+    w.p3.fill(0.0);
+    add_identity(&mut w.p3, n, inv_fact(TAYLOR_DEGREE + 3));
     for j in (0..TAYLOR_DEGREE).rev() {
-        p3 = &x * p3 + &id * inv_fact(j + 3);
+        mul(&w.x, &w.p3, n, &mut w.t);
+        add_identity(&mut w.t, n, inv_fact(j + 3));
+        std::mem::swap(&mut w.p3, &mut w.t);
     }
-    let mut p2 = &x * &p3 + &id * 0.5;
-    let mut p1 = &x * &p2 + &id;
-    let mut e = &x * &p1 + &id;
+    mul(&w.x, &w.p3, n, &mut w.p2);
+    add_identity(&mut w.p2, n, 0.5);
+    mul(&w.x, &w.p2, n, &mut w.p1);
+    add_identity(&mut w.p1, n, 1.0);
+    mul(&w.x, &w.p1, n, &mut w.e);
+    add_identity(&mut w.e, n, 1.0);
     for _ in 0..s {
-        let n3 = (&e * &p3 + &p1 * 0.5 + &p2 + &p3) * 0.125;
-        let n2 = (&e * &p2 + &p1 + &p2) * 0.25;
-        let n1 = (&e * &p1 + &p1) * 0.5;
-        e = &e * &e;
-        (p1, p2, p3) = (n1, n2, n3);
+        // phi_3 <- (e phi_3 + phi_1 / 2 + phi_2 + phi_3) / 8
+        mul(&w.e, &w.p3, n, &mut w.t);
+        for k in 0..nn {
+            w.t[k] = (w.t[k] + w.p1[k] * 0.5 + w.p2[k] + w.p3[k]) * 0.125;
+        }
+        std::mem::swap(&mut w.p3, &mut w.t);
+        // phi_2 <- (e phi_2 + phi_1 + phi_2) / 4
+        mul(&w.e, &w.p2, n, &mut w.t);
+        for k in 0..nn {
+            w.t[k] = (w.t[k] + w.p1[k] + w.p2[k]) * 0.25;
+        }
+        std::mem::swap(&mut w.p2, &mut w.t);
+        // phi_1 <- (e phi_1 + phi_1) / 2
+        mul(&w.e, &w.p1, n, &mut w.t);
+        for k in 0..nn {
+            w.t[k] = (w.t[k] + w.p1[k]) * 0.5;
+        }
+        std::mem::swap(&mut w.p1, &mut w.t);
+        // e <- e e
+        mul(&w.e, &w.e, n, &mut w.u);
+        std::mem::swap(&mut w.e, &mut w.u);
     }
-    [e, p1, p2, p3]
+    true
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::DMatrix;
+
+    /// [e^A, phi_1(A), phi_2(A), phi_3(A)] as matrices (all NaN when A is not finite).
+    fn phi_functions(a: &DMatrix<f64>) -> [DMatrix<f64>; 4] {
+        let n = a.nrows();
+        let row_major: Vec<f64> = (0..n * n).map(|k| a[(k / n, k % n)]).collect();
+        let mut w = PhiWork::default();
+        if !phi_functions_into(&row_major, n, &mut w) {
+            return std::array::from_fn(|_| DMatrix::from_element(n, n, f64::NAN));
+        }
+        [&w.e, &w.p1, &w.p2, &w.p3].map(|m| DMatrix::from_row_slice(n, n, m))
+    }
 
     /// The scalar functions in closed form (z away from 0, where they lose no digits).
     fn closed(z: f64) -> [f64; 4] {
