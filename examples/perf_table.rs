@@ -35,15 +35,26 @@ const COMPARED: [&str; 6] = [
     "eta_3",
 ];
 
-/// Runs the experiment at communication step `h` (with `integrator_step`, if given); returns
-/// the wall time (s) and the compared outputs at every 0.1 s.
-fn run(h: f64, integrator_step: Option<f64>) -> (f64, Vec<Vec<f64>>) {
+/// Classical Runge-Kutta's `integrator_method` (the reference, and an option).
+const RK4: i32 = 4;
+
+/// Runs the experiment at communication step `h` (with `integrator_method` and
+/// `integrator_step`, if given); returns the wall time (s) and the compared outputs at every
+/// 0.1 s.
+fn run(h: f64, method: Option<i32>, integrator_step: Option<f64>) -> (f64, Vec<Vec<f64>>) {
     let uri = fmu::resource_uri();
     let elevator = fmu::vr("delta_elevator");
     let vrs: Vec<u32> = COMPARED.iter().map(|n| fmu::vr(n)).collect();
     let mut f = Fmu::instantiate("perf", Some(&uri)).expect("instantiate");
     if let Some(step) = integrator_step {
         assert_eq!(f.set_real(&[fmu::vr("integrator_step")], &[step]), OK);
+    }
+    if let Some(m) = method {
+        let vr = fmu::vr("integrator_method");
+        assert_eq!(
+            unsafe { HypersonicVehicle::fmi2::fmi2SetInteger(f.c, &vr, 1, &m) as i32 },
+            OK
+        );
     }
     f.initialize(0.0);
     let steps = (STOP_S / h).round() as usize;
@@ -268,29 +279,37 @@ fn main() {
     }
     println!("; fitted exponent {:.2}", exponent(&tps));
     println!();
-    let (_, reference) = run(0.01, Some(REFERENCE_STEP_S));
+    let (_, reference) = run(0.01, Some(RK4), Some(REFERENCE_STEP_S));
     let excursion: Vec<f64> = (0..COMPARED.len())
         .map(|j| {
             let col = reference.iter().map(|r| r[j]);
             col.clone().fold(f64::NEG_INFINITY, f64::max) - col.fold(f64::INFINITY, f64::min)
         })
         .collect();
-    print!("| communication step (s) | real-time factor |");
+    print!("| communication step (s) | integrator | real-time factor |");
     for n in COMPARED {
         print!(" {n} error / excursion |");
     }
     println!();
-    println!("|---|---|{}", "---|".repeat(COMPARED.len()));
-    for h in [0.005, 0.01, 0.02, 0.05, 0.1] {
+    println!("|---|---|---|{}", "---|".repeat(COMPARED.len()));
+    for (h, method) in [0.005, 0.01, 0.02, 0.05, 0.1]
+        .into_iter()
+        .flat_map(|h| [(h, None), (h, Some(RK4))])
+    {
         let mut rows = Vec::new();
         let times: Vec<f64> = (0..3)
             .map(|_| {
-                let (t, r) = run(h, None);
+                let (t, r) = run(h, method, None);
                 rows = r;
                 t
             })
             .collect();
-        print!("| {h} | {:.0} |", STOP_S / median(times));
+        let name = if method.is_some() {
+            "RK4 (option)"
+        } else {
+            "exponential Adams (default)"
+        };
+        print!("| {h} | {name} | {:.0} |", STOP_S / median(times));
         for j in 0..COMPARED.len() {
             let err = rows
                 .iter()

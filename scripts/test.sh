@@ -8,7 +8,7 @@ scripts/setup_venv.sh
 echo "== cargo fmt --check"; cargo fmt --check
 echo "== cargo clippy"; cargo clippy --workspace --all-targets -- -D warnings
 echo "== cargo test"; cargo test --workspace
-echo "== cargo test --release (slow validation runs)"; cargo test --release -- --ignored
+echo "== cargo test --release (slow validation runs; the 2-million-step RK4 reference check of the duct, reference_file, is the longer command in the README)"; cargo test --release -- --ignored --skip reference_file
 echo "== package the FMU"; cargo build --release; .venv/bin/python packaging/build_fmu.py --require-win64
 echo "== package the autopilot FMU and the closed-loop systems"; .venv/bin/python packaging/build_autopilot_fmu.py --require-win64
 echo "== the win64 binary under wine"; scripts/test_wine.sh
