@@ -37,9 +37,16 @@ pub const REFRESH_ALTITUDE_M: f64 = 500.0;
 /// communication times; the state moves by the derivative times this fraction of a step).
 pub const STEP_REL_TOL: f64 = 1e-12;
 /// Finite-difference perturbation of entry j of the Jacobian: this fraction of max(|x_j|,
-/// JACOBIAN_FLOOR) (central differences: truncation O(delta^2), round-off O(eps/delta)).
+/// JACOBIAN_FLOOR) (central differences: truncation O(delta^2), round-off O(eps/delta)). The
+/// floor of 1 (in the state's SI unit) keeps the small states (alpha, the modal coordinates and
+/// rates, pitch rate, flight-path angle) at perturbations of 1e-6 rather than 1e-8: the method
+/// needs L only approximately (the remainder f - L x carries the rest), while round-off in L
+/// passes into the stiff modes' rates. With a floor of 1e-2 the last-bit differences of two
+/// platforms' libm made the linux64 and win64 runs differ by 3e-8 of eta_dot_3's range
+/// (scripts/test_wine.sh); the large states (speed, altitude, fuel) keep 1e-6 of their value,
+/// so a nearly full tank stays inside its capacity when perturbed.
 const JACOBIAN_REL_STEP: f64 = 1e-6;
-const JACOBIAN_FLOOR: f64 = 1e-2;
+const JACOBIAN_FLOOR: f64 = 1.0;
 
 /// The integrator's own dynamic state: the linear part and the previous point (saved with the
 /// FMU state, so a restored run continues bit for bit).
