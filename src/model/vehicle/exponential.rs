@@ -68,14 +68,13 @@ pub struct EtdState {
     pub f_prev2: Vec<f64>,
 }
 
-/// phi1(hL) and phi2(hL) for one step size and one L (derived from the state, so not saved).
+/// phi1(hL), phi2(hL) and phi3(hL) for one step size and one L (derived from the state, so not saved).
 #[derive(Debug, Clone, Default)]
 pub struct PhiCache {
     h: f64,
     l: Vec<f64>,
-    phi1: Vec<f64>,
-    phi2: Vec<f64>,
-    phi3: Vec<f64>,
+    /// phi_1..phi_3 of hL (and its workspace).
+    phi: phi::PhiWork,
     /// Scratch vectors of one step.
     a: Vec<f64>,
     fa: Vec<f64>,
@@ -86,9 +85,8 @@ pub struct PhiCache {
     fp: Vec<f64>,
     /// f at the refresh point.
     f0: Vec<f64>,
-    /// h L, and the matrix functions' workspace.
+    /// h L.
     hl: Vec<f64>,
-    work: phi::PhiWork,
 }
 
 impl EtdState {
@@ -175,13 +173,8 @@ impl EtdState {
         cache.xp.extend_from_slice(x);
         cache.fp.resize(n, 0.0);
         cache.d.resize(n, 0.0);
-        let mut fx = std::mem::take(&mut cache.f0);
-        fx.resize(n, 0.0);
-        let r = f(x, &mut fx);
-        if let Err(e) = r {
-            cache.f0 = fx;
-            return Err(e);
-        }
+        cache.f0.resize(n, 0.0);
+        f(x, &mut cache.f0)?;
         for (j, &xj) in x.iter().enumerate() {
             let delta = JACOBIAN_REL_STEP * xj.abs().max(JACOBIAN_FLOOR);
             // Central differences; one-sided where a side leaves the model's domain (a full
@@ -191,7 +184,7 @@ impl EtdState {
             cache.xp[j] = xj - delta;
             let minus = f(&cache.xp, &mut cache.d).is_ok();
             cache.xp[j] = xj;
-            for (i, f0) in fx.iter().enumerate() {
+            for (i, f0) in cache.f0.iter().enumerate() {
                 self.l[i * n + j] = match (plus, minus) {
                     (true, true) => (cache.fp[i] - cache.d[i]) / (2.0 * delta),
                     (true, false) => (cache.fp[i] - f0) / delta,
@@ -200,7 +193,6 @@ impl EtdState {
                 };
             }
         }
-        cache.f0 = fx;
         self.x_ref.clear();
         self.x_ref.extend_from_slice(x);
         self.stale = false;
@@ -211,28 +203,21 @@ impl EtdState {
 impl PhiCache {
     /// phi1(hL), phi2(hL), phi3(hL) ([`phi::phi_functions_into`]).
     fn ensure(&mut self, h: f64, l: &[f64], n: usize) -> ModelResult<()> {
-        if self.h == h && self.l == l && self.phi1.len() == n * n {
+        if self.h == h && self.l == l && self.phi.p1.len() == n * n {
             return Ok(());
         }
         self.hl.clear();
         self.hl.extend(l.iter().map(|v| h * v));
-        let w = &mut self.work;
+        let w = &mut self.phi;
         let finite = phi::phi_functions_into(&self.hl, n, w)
             && [&w.p1, &w.p2, &w.p3]
                 .iter()
                 .all(|p| p.iter().all(|v| v.is_finite()));
         if !finite {
+            self.l.clear(); // the functions were overwritten: no (h, L) matches them now
             return Err(ModelError::NoConvergence(
                 "exponential integrator: phi functions of the Jacobian are not finite".into(),
             ));
-        }
-        for (phi, p) in [
-            (&mut self.phi1, &w.p1),
-            (&mut self.phi2, &w.p2),
-            (&mut self.phi3, &w.p3),
-        ] {
-            phi.clear();
-            phi.extend_from_slice(p);
         }
         self.h = h;
         self.l.clear();
@@ -294,9 +279,13 @@ pub fn step(
     }
     cache.ensure(h, &st.l, n)?;
     let PhiCache {
-        phi1,
-        phi2,
-        phi3,
+        phi:
+            phi::PhiWork {
+                p1: phi1,
+                p2: phi2,
+                p3: phi3,
+                ..
+            },
         a,
         fa,
         d,

@@ -394,13 +394,12 @@ impl Simulation {
     /// Integrates the fast state to `t_b` with the inputs held.
     fn integrate(&mut self, t_b: f64, inputs: &Inputs) -> Result<(), StepFailure> {
         let values = inputs.values();
-        let same = |a: &[f64]| {
-            a.iter()
-                .zip(&values)
-                .all(|(x, y)| x.to_bits() == y.to_bits())
-        };
         let held = &mut self.state.step_inputs;
-        if held.len() != values.len() || !same(held) {
+        if !held
+            .iter()
+            .map(|v| v.to_bits())
+            .eq(values.iter().map(|v| v.to_bits()))
+        {
             // f jumps with the inputs: the multistep history ends here (a cached first stage
             // from reading outputs after the change is the same evaluation, and stays usable).
             self.state.fast.etd.forget_history();
