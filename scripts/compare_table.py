@@ -26,12 +26,17 @@ def default_inflow():
     return doc["aero"]["control_surface_inflow"]
 
 
-def run(args):
-    exe = ROOT / "target" / "release" / "examples" / "vehicle_compare"
+EXE = ROOT / "target" / "release" / "examples" / "vehicle_compare"
+
+
+def build():
     subprocess.run(["cargo", "build", "--release", "--quiet", "--example", "vehicle_compare"],
                    cwd=ROOT, check=True)
+
+
+def run(args):
     with tempfile.NamedTemporaryFile(suffix=".json") as f:
-        subprocess.run([str(exe), *args, "--json", f.name], cwd=ROOT, check=True,
+        subprocess.run([str(EXE), *args, "--json", f.name], cwd=ROOT, check=True,
                        capture_output=True, text=True)
         return json.loads(Path(f.name).read_text())
 
@@ -135,6 +140,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--write", action="store_true", help="replace the tables in README.md")
     args = ap.parse_args()
+    build()
     t = table()
     poles = poles_table(run(["--piston", "1"]))
     print(t + "\n\n" + poles)
