@@ -21,11 +21,7 @@ fn bench_structure(c: &mut Criterion) {
     });
     let eta = [0.01, -0.003, 0.001];
     let eta_dot = [0.02, 0.01, -0.01];
-    let def = ModalDeformation {
-        modes: &previous,
-        eta: &eta,
-        eta_dot: &eta_dot,
-    };
+    let def = ModalDeformation::new(&previous, &eta, &eta_dot);
     let stations: Vec<f64> = (0..100).map(|k| (k as f64 + 0.5) * l / 100.0).collect();
     c.bench_function("structure/deformation at 100 stations", |b| {
         b.iter(|| {

@@ -677,11 +677,7 @@ fn analytic_modal_deformation_and_equation() {
     let modes = s.solve_modes(0.0, &room(), None).expect("modes");
     let eta = [0.01, -0.004, 0.002];
     let eta_dot = [0.1, 0.2, -0.3];
-    let def = ModalDeformation {
-        modes: &modes,
-        eta: &eta,
-        eta_dot: &eta_dot,
-    };
+    let def = ModalDeformation::new(&modes, &eta, &eta_dot);
     let nose = def.at(0.0);
     assert!((nose.w_m - 0.008).abs() < ROUND_OFF);
     assert!((nose.w_dot_m_s - 0.0).abs() < ROUND_OFF);
@@ -941,11 +937,7 @@ fn analytic_shape_outside_body_clamped() {
     assert_eq!(m.shape(0, -5.0), m.shape(0, 0.0));
     assert_eq!(m.slope(1, l + 3.0), m.slope(1, l));
     assert!(m.shape(0, f64::NAN).is_nan() && m.slope(0, f64::NAN).is_nan());
-    let def = ModalDeformation {
-        modes: &m,
-        eta: &[0.1],
-        eta_dot: &[],
-    };
+    let def = ModalDeformation::new(&m, &[0.1], &[]);
     assert_eq!(
         def.at(10.0).w_m,
         0.0,

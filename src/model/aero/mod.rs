@@ -307,6 +307,21 @@ impl Aero {
         &self.geometry
     }
 
+    /// The fixed stations (m) at which every evaluation reads the beam: the panels'
+    /// mid-stations, the Gauss points of their loads in the generalized forces, the cowl lip
+    /// and the control-surface hinges (for [`crate::model::structure::Structure::tabulate_stations`]).
+    pub fn beam_stations(&self) -> Vec<f64> {
+        let g = &self.geometry;
+        let mut s = vec![g.forebody_m, g.elevator.hinge_s_m];
+        s.extend(g.canard.map(|c| c.hinge_s_m));
+        for w in self.breaks.windows(2) {
+            let sm = 0.5 * (w[0] + w[1]);
+            s.push(sm);
+            s.extend(crate::model::structure::gauss_stations(sm, w[1] - w[0]));
+        }
+        s
+    }
+
     pub fn options(&self) -> &AeroOptions {
         &self.options
     }

@@ -21,7 +21,7 @@ pub use config::ResolvePolicy;
 pub use distribution::{Block, LineTable, MassLayout};
 pub use mass_properties::MassProperties;
 pub use material::{ModulusCurve, TemperatureProfile};
-pub use modes::{ModalDeformation, ModeWork, Modes};
+pub use modes::{gauss_stations, ModalDeformation, ModeWork, Modes};
 
 use crate::model::error::{ModelError, ModelResult};
 use basis::{Basis, ShapeDerivs};
@@ -94,6 +94,7 @@ impl Structure {
             at_nodes: eval_at(&rule.nodes_m),
             grid_intervals: p.grid_intervals,
             at_grid,
+            stations_m: Vec::new(),
         };
         let nodes = &rule.nodes_m;
         let dry_mass_q = nodes.iter().map(|s| p.layout.dry_line_mass(*s)).collect();
@@ -242,6 +243,20 @@ impl Structure {
         Ok(modes)
     }
 
+    /// Makes every later mode solution tabulate its shapes and slopes at `stations_m` (m aft
+    /// of the nose): the fixed stations read at every evaluation are then looked up instead of
+    /// interpolated, with the same numbers. Other stations are interpolated as before.
+    pub fn tabulate_stations(&mut self, stations_m: &[f64]) {
+        let mut s: Vec<f64> = stations_m
+            .iter()
+            .copied()
+            .filter(|v| v.is_finite())
+            .collect();
+        s.sort_by(f64::total_cmp);
+        s.dedup();
+        self.tables.stations_m = s;
+    }
+
     /// [`Structure::solve_modes`] into `modes`, tracked against what `modes` holds when
     /// `track`, with the scratch `work`: allocates nothing once `work` and `modes` have held a
     /// solution of this structure. On an error `modes` is unchanged.
@@ -267,6 +282,48 @@ impl Structure {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::deformation::BeamDeformation;
+
+    /// The station table is a cache: at tabulated stations, in any order of look-up, and
+    /// off them, the deflection and the generalized forces are the interpolation's to the bit
+    /// (compared with a structure that tabulates nothing), also after a re-ordering of modes.
+    #[test]
+    fn analytic_station_table_gives_the_interpolated_numbers() {
+        let plain = Structure::default_vehicle().expect("config");
+        let mut tabulating = plain.clone();
+        let stations = [3.0, 10.25, 17.5, 26.0, 0.0, 30.0];
+        tabulating.tabulate_stations(&stations);
+        let t = TemperatureProfile::uniform(293.15);
+        let a = plain.solve_modes(500.0, &t, None).expect("modes");
+        let b = tabulating.solve_modes(500.0, &t, None).expect("modes");
+        for (a, b) in [
+            (a.clone(), b.clone()),
+            (a.permuted(&[2, 0, 1]), b.permuted(&[2, 0, 1])),
+        ] {
+            let (eta, eta_dot) = ([0.01, -0.02, 0.003], [0.1, 0.2, -0.3]);
+            let da = ModalDeformation::new(&a, &eta, &eta_dot);
+            let db = ModalDeformation::new(&b, &eta, &eta_dot);
+            for s in [17.5, 3.0, 26.0, 26.0, 4.0, 0.0, 30.0, 10.25, 12.0] {
+                let (pa, pb) = (da.at(s), db.at(s));
+                for (x, y) in [
+                    (pa.w_m, pb.w_m),
+                    (pa.slope, pb.slope),
+                    (pa.w_dot_m_s, pb.w_dot_m_s),
+                    (pa.slope_dot, pb.slope_dot),
+                ] {
+                    assert_eq!(x.to_bits(), y.to_bits(), "station {s}");
+                }
+            }
+            let panels = [(10.25, 1.5, 300.0), (26.0, 2.0, -40.0)];
+            let points = [(17.5, 1e3), (12.0, -5e2)];
+            let (mut fa, mut fb) = ([0.0; 3], [0.0; 3]);
+            a.generalized_forces(&panels, &points, &mut fa)
+                .expect("forces");
+            b.generalized_forces(&panels, &points, &mut fb)
+                .expect("forces");
+            assert_eq!(fa.map(f64::to_bits), fb.map(f64::to_bits));
+        }
+    }
 
     /// Tracking against a permuted previous solution returns the modes in the previous order,
     /// each matched with MAC = 1 (analytic: the same shapes).

@@ -8,6 +8,7 @@ use super::basis::{ShapeDerivs, RIGID_SHAPES};
 use super::eigen;
 use crate::model::deformation::{BeamDeformation, BeamPoint};
 use crate::model::error::{ModelError, ModelResult};
+use std::cell::Cell;
 
 /// The basis evaluated where the solver needs it, prepared once per structure.
 #[derive(Debug, Clone, PartialEq)]
@@ -24,6 +25,10 @@ pub(crate) struct BasisTables {
     pub grid_intervals: usize,
     /// Basis at the grid points, point-major: `[k * n_basis + j]`; point 0 is the nose.
     pub at_grid: Vec<ShapeDerivs>,
+    /// Stations (m, sorted, distinct) at which every solution tabulates its interpolated shapes
+    /// and slopes ([`Modes`]): the fixed stations the aerodynamics and the generalized forces
+    /// read at every evaluation.
+    pub stations_m: Vec<f64>,
 }
 
 /// Retained flexible modes of one eigen-solution, normalised to a nose deflection of +1 and
@@ -56,6 +61,11 @@ pub struct Modes {
     /// Shape value, slope (1/m) and curvature (1/m^2) on the grid, mode-major
     /// `[i * (grid_intervals + 1) + k]`.
     grid: Vec<ShapeDerivs>,
+    /// The tabulated stations of [`BasisTables::stations_m`] (sorted) and the grid
+    /// interpolation of shape and slope there, mode-major `[i * stations + k]`: the same numbers
+    /// the interpolation gives at those stations (to the bit), looked up instead of recomputed.
+    stations_m: Vec<f64>,
+    at_stations: Vec<[f64; 2]>,
 }
 
 /// Smallest |phi_i(0)| sqrt(total mass) accepted for the nose normalisation (a mode with a
@@ -319,6 +329,15 @@ fn build(tables: &BasisTables, w: &ModeWork, zeta: f64, modes: &mut Modes) {
     modes.zeta.resize(modes.omega_rad_s.len(), zeta);
     modes.grid_intervals = tables.grid_intervals;
     modes.grid_step_m = tables.length_m / tables.grid_intervals as f64;
+    modes.stations_m.clone_from(&tables.stations_m);
+    modes.tabulate();
+}
+
+/// The two Gauss-Legendre points (+-1/sqrt(3) of the half-length) of the interval of length
+/// `len` about `centre` (m), at which [`Modes::generalized_forces`] integrates a panel's load.
+pub fn gauss_stations(centre: f64, len: f64) -> [f64; 2] {
+    let offset = 0.5 / 3f64.sqrt();
+    [centre - offset * len, centre + offset * len]
 }
 
 /// Cubic Hermite basis on [0, 1] at t, times the interval length h for the slope terms:
@@ -382,6 +401,56 @@ impl Modes {
     /// Beam length (m).
     pub fn length_m(&self) -> f64 {
         self.length_m
+    }
+
+    /// Fills the station table from the grid (after the grid or the mode order changed).
+    fn tabulate(&mut self) {
+        let mut table = std::mem::take(&mut self.at_stations);
+        table.clear();
+        for i in 0..self.count() {
+            for &s in &self.stations_m {
+                let (v, _) = self.located(s);
+                table.push([self.interp(i, v.k, &v.w, 0), self.interp(i, v.k, &v.w, 1)]);
+            }
+        }
+        self.at_stations = table;
+    }
+
+    /// Index of `s_m` among the tabulated stations (exact match), if it is one. `hint` is where
+    /// the previous look-up ended: readers go aft, so the station is usually there or within
+    /// the next three (a panel's mid-station and its two Gauss points interleave); the hint
+    /// is moved to the match.
+    #[inline]
+    fn station(&self, s_m: f64, hint: &Cell<usize>) -> Option<usize> {
+        let h = hint.get();
+        let near = self.stations_m.get(h..).unwrap_or(&[]);
+        let found = match near.iter().take(4).position(|&s| s == s_m) {
+            Some(d) => Some(h + d),
+            None => self.stations_m.binary_search_by(|s| s.total_cmp(&s_m)).ok(),
+        };
+        if let Some(k) = found {
+            hint.set(k);
+        }
+        found
+    }
+
+    /// Shape and slope of mode `i` at `s_m`: the table at a tabulated station, else the grid
+    /// interpolation (the same numbers either way).
+    #[inline]
+    fn shape_and_slope(&self, i: usize, at: Option<usize>, v: &Located) -> [f64; 2] {
+        match at {
+            Some(k) => self.at_stations[i * self.stations_m.len() + k],
+            None => [self.interp(i, v.k, &v.w, 0), self.interp(i, v.k, &v.w, 1)],
+        }
+    }
+
+    /// The Hermite weights of `s_m`, computed only off the table.
+    #[inline]
+    fn located_unless_tabulated(&self, s_m: f64, hint: &Cell<usize>) -> (Option<usize>, Located) {
+        match self.station(s_m, hint) {
+            Some(k) => (Some(k), Located { k: 0, w: [0.0; 4] }),
+            None => (None, self.located(s_m).0),
+        }
     }
 
     /// Grid interval and local coordinate t in [0, 1] of `s_m` (clamped to [0, L]).
@@ -461,24 +530,23 @@ impl Modes {
             )));
         }
         out.iter_mut().for_each(|o| *o = 0.0);
-        // Gauss points at +-1/sqrt(3) of the half-length.
-        let offset = 0.5 / 3f64.sqrt();
+        let hint = Cell::new(0);
         for &(centre, len, f) in panels {
-            for s in [centre - offset * len, centre + offset * len] {
-                self.accumulate(s, 0.5 * len * f, out);
+            for s in gauss_stations(centre, len) {
+                self.accumulate(s, 0.5 * len * f, out, &hint);
             }
         }
         for &(s, force) in points {
-            self.accumulate(s, force, out);
+            self.accumulate(s, force, out, &hint);
         }
         Ok(())
     }
 
     #[inline]
-    fn accumulate(&self, s_m: f64, weight: f64, out: &mut [f64]) {
-        let (v, _) = self.located(s_m);
+    fn accumulate(&self, s_m: f64, weight: f64, out: &mut [f64], hint: &Cell<usize>) {
+        let (at, v) = self.located_unless_tabulated(s_m, hint);
         for (i, o) in out.iter_mut().enumerate() {
-            *o += weight * self.interp(i, v.k, &v.w, 0);
+            *o += weight * self.shape_and_slope(i, at, &v)[0];
         }
     }
 
@@ -526,18 +594,32 @@ impl Modes {
 /// The elastic deflection of the beam from the modal coordinates: w = sum phi_i eta_i,
 /// dw/ds = sum phi_i' eta_i and their rates. Modes beyond the shorter of `eta`, `eta_dot` are
 /// ignored.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct ModalDeformation<'a> {
     pub modes: &'a Modes,
     /// Modal coordinates (m, nose deflection of each mode).
     pub eta: &'a [f64],
     /// Their rates (m/s).
     pub eta_dot: &'a [f64],
+    /// Where the last look-up in the station table ended (see [`Modes::tabulate`]).
+    hint: Cell<usize>,
+}
+
+impl<'a> ModalDeformation<'a> {
+    /// The deflection of `modes` with coordinates `eta` (m) and rates `eta_dot` (m/s).
+    pub fn new(modes: &'a Modes, eta: &'a [f64], eta_dot: &'a [f64]) -> Self {
+        ModalDeformation {
+            modes,
+            eta,
+            eta_dot,
+            hint: Cell::new(0),
+        }
+    }
 }
 
 impl BeamDeformation for ModalDeformation<'_> {
     fn at(&self, s_m: f64) -> BeamPoint {
-        let (v, _) = self.modes.located(s_m);
+        let (at, v) = self.modes.located_unless_tabulated(s_m, &self.hint);
         let mut p = BeamPoint::default();
         let n = self
             .modes
@@ -545,8 +627,7 @@ impl BeamDeformation for ModalDeformation<'_> {
             .min(self.eta.len())
             .min(self.eta_dot.len());
         for i in 0..n {
-            let phi = self.modes.interp(i, v.k, &v.w, 0);
-            let dphi = self.modes.interp(i, v.k, &v.w, 1);
+            let [phi, dphi] = self.modes.shape_and_slope(i, at, &v);
             p.w_m += phi * self.eta[i];
             p.slope += dphi * self.eta[i];
             p.w_dot_m_s += phi * self.eta_dot[i];
@@ -576,6 +657,7 @@ impl Modes {
             .iter()
             .flat_map(|&i| self.grid[i * n_pts..(i + 1) * n_pts].to_vec())
             .collect();
+        out.tabulate();
         out
     }
 

@@ -105,11 +105,7 @@ impl OutputSources<'_> {
         o.fuel_remaining = x[Layout::FUEL].max(0.0);
         o.cg_station = d.mass.cg_station_m;
         o.pitch_inertia = d.mass.iyy_kg_m2_per_m;
-        let def = ModalDeformation {
-            modes,
-            eta,
-            eta_dot,
-        };
+        let def = ModalDeformation::new(modes, eta, eta_dot);
         let g = plant.aero.geometry();
         o.nose_deflection = def.at(0.0).w_m;
         o.tail_deflection = def.at(g.length_m).w_m;

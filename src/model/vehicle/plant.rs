@@ -183,10 +183,17 @@ pub fn accelerometer_nz(detail: &Detail, modes: &Modes, eta_ddot: &[f64], s_m: f
 impl Plant {
     /// Builds every subsystem from the parsed vehicle configuration.
     pub fn from_config(doc: &serde_json::Value) -> ModelResult<Plant> {
+        let aero = Aero::from_config(doc)?;
+        let mut structure = Structure::from_config(doc)?;
+        let g = aero.geometry();
+        let mut stations = aero.beam_stations();
+        // where the engine geometry reads the beam (`engine_geometry`)
+        stations.extend([g.forebody_m, g.forebody_m + 0.5 * g.engine_m]);
+        structure.tabulate_stations(&stations);
         Ok(Plant {
-            aero: Aero::from_config(doc)?,
+            aero,
             engine: Engine::from_config(doc)?,
-            structure: Structure::from_config(doc)?,
+            structure,
             thermal: Thermal::from_config(doc)?,
         })
     }
@@ -229,11 +236,7 @@ impl Vehicle {
         // A vertical gust (air moving up) raises the angle of attack of the relative wind.
         let alpha = rigid.alpha_rad + (controls.gust_up_m_s / rigid.v_m_s).atan();
         let modes = &slow.modes;
-        let deformation = ModalDeformation {
-            modes,
-            eta: &x[layout.eta()],
-            eta_dot: &x[layout.eta_dot()],
-        };
+        let deformation = ModalDeformation::new(modes, &x[layout.eta()], &x[layout.eta_dot()]);
         let forebody = match march {
             Some(r) => plant
                 .aero
@@ -292,11 +295,7 @@ impl Vehicle {
         let (plant, layout, opts) = (&self.plant, &self.layout, &self.opts);
         let f = self.front(slow, x, controls, Some(&mut scratch.aero.forebody_march))?;
         let modes = &slow.modes;
-        let deformation = ModalDeformation {
-            modes,
-            eta: &x[layout.eta()],
-            eta_dot: &x[layout.eta_dot()],
-        };
+        let deformation = ModalDeformation::new(modes, &x[layout.eta()], &x[layout.eta_dot()]);
         let engine = plant.engine.evaluate(&f.engine_in)?;
         let aero_in = AeroInputs {
             freestream: f.freestream,
