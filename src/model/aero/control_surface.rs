@@ -59,6 +59,14 @@ pub(super) struct FaceMeans<'a> {
     pub upper: &'a mut Mean,
 }
 
+/// The [`run_factor`] of each of the `n` chordwise panels of `plate` (from its leading edge).
+pub(super) fn run_factors(plate: &Plate, n: usize) -> Vec<f64> {
+    let dl = plate.chord_m / n as f64;
+    (0..n)
+        .map(|k| run_factor(k as f64 * dl, (k as f64 + 1.0) * dl))
+        .collect()
+}
+
 impl Aero {
     /// Leading-edge position (station, depth) of `plate` at deflection `delta` (rad, trailing
     /// edge down), on the deformed beam (m).
@@ -78,11 +86,14 @@ impl Aero {
 
     /// The plate deflected by `delta` (trailing edge down) plus the beam slope at the hinge, its
     /// lower face reached by `lower` and its upper face by `upper` (each in its face's
-    /// convention). Returns the z-force on the plate (N/m, down).
+    /// convention); `runs` are its panels' [`run_factors`]. Returns the z-force on the plate
+    /// (N/m, down).
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn plate(
         &self,
         ctx: &Ctx,
         plate: &Plate,
+        runs: &[f64],
         delta: f64,
         faces: [Stream; 2],
         sums: &mut Sums,
@@ -97,18 +108,19 @@ impl Aero {
         let mut fz = 0.0;
         for (upper, stream) in [(false, faces[0]), (true, faces[1])] {
             let mut m = Marcher::at(stream.state, stream.theta_rad, self.options.gamma, R_AIR);
-            for k in 0..n {
+            for (k, &run_factor) in runs.iter().enumerate().take(n) {
                 let xi = -0.5 * plate.chord_m + (k as f64 + 0.5) * dl;
                 let panel = Panel {
                     s_m: plate.hinge_s_m + xi * cs,
                     z_m: plate.hinge_z_m + beam.w_m + xi * sn,
                     len_m: dl,
                     sigma,
+                    sin_cos: (sn, cs),
                     upper,
                     w_dot: beam.w_dot_m_s + beam.slope_dot * xi * cs,
                     run0_m: k as f64 * dl,
                     run1_m: (k as f64 + 1.0) * dl,
-                    run_factor: run_factor(k as f64 * dl, (k as f64 + 1.0) * dl),
+                    run_factor,
                 };
                 if k == 0 {
                     m.turn_to(panel.theta(inp.alpha_rad))?;

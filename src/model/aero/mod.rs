@@ -220,6 +220,10 @@ pub struct Aero {
     breaks: Vec<f64>,
     /// The rigid upper and lower panels of each station interval, and the lower part it lies in.
     rigid_panels: Vec<(RigidPanel, RigidPanel, LowerPart)>,
+    /// [`friction::run_factor`] of each chordwise panel of the elevator and of the canard
+    /// (geometry only, computed once).
+    elevator_runs: Vec<f64>,
+    canard_runs: Vec<f64>,
     bl: BoundaryLayerProps,
 }
 
@@ -294,11 +298,18 @@ impl Aero {
                 )
             })
             .collect();
+        let n = options.panels_control_surface;
+        let elevator_runs = control_surface::run_factors(&geometry.elevator, n);
+        let canard_runs = geometry
+            .canard
+            .map_or_else(Vec::new, |c| control_surface::run_factors(&c, n));
         Ok(Aero {
             geometry,
             options,
             breaks,
             rigid_panels,
+            elevator_runs,
+            canard_runs,
             bl,
         })
     }
@@ -650,6 +661,7 @@ impl Aero {
         out.elevator_fz_n = self.plate(
             ctx,
             &elevator,
+            &self.elevator_runs,
             inp.elevator_rad,
             faces,
             sums,
@@ -668,6 +680,7 @@ impl Aero {
                 out.canard_fz_n = self.plate(
                     ctx,
                     c,
+                    &self.canard_runs,
                     inp.canard_rad,
                     faces,
                     sums,

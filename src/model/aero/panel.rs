@@ -16,8 +16,9 @@ pub(super) struct Panel {
     pub z_m: f64,
     /// Surface length (m).
     pub len_m: f64,
-    /// Downward inclination going aft (rad).
+    /// Downward inclination going aft (rad), and its (sin, cos).
     pub sigma: f64,
+    pub sin_cos: (f64, f64),
     pub upper: bool,
     /// Deflection rate of the point (m/s, down).
     pub w_dot: f64,
@@ -34,6 +35,8 @@ pub(super) struct Panel {
 pub(super) struct RigidPanel {
     /// Rigid depth (m) and downward inclination (rad) at the mid-station.
     pub rigid: (f64, f64),
+    /// (sin, cos) of the rigid inclination.
+    pub rigid_sin_cos: (f64, f64),
     /// Surface length (m).
     pub len_m: f64,
     /// Running lengths from the surface's leading edge at the ends (m) and their run factor.
@@ -47,6 +50,7 @@ impl RigidPanel {
     pub fn new(ds: f64, rigid: (f64, f64), run: (f64, f64)) -> RigidPanel {
         RigidPanel {
             rigid,
+            rigid_sin_cos: rigid.1.sin_cos(),
             len_m: ds / rigid.1.cos(),
             run,
             run_factor: run_factor(run.0, run.1),
@@ -63,6 +67,7 @@ impl Panel {
             z_m: r.rigid.0 + beam.w_m,
             len_m: r.len_m,
             sigma: r.rigid.1 + beam.slope,
+            sin_cos: sin_cos_turned(r.rigid_sin_cos, r.rigid.1, beam.slope),
             upper,
             w_dot: beam.w_dot_m_s,
             run0_m: r.run.0,
@@ -99,7 +104,7 @@ impl Aero {
         st: &FlowState,
     ) -> ModelResult<PanelForce> {
         let inp = ctx.inp;
-        let sin_cos = p.sigma.sin_cos();
+        let sin_cos = p.sin_cos;
         let (ns, nz) = p.normal(sin_cos);
         // steady: gauge pressure on the outward normal
         let dp_s = st.p_pa - inp.freestream.p_pa;
@@ -138,6 +143,26 @@ impl Aero {
     }
 }
 
+/// Largest turn `delta` (rad) for which [`sin_cos_turned`] uses the series: the first
+/// neglected terms, delta^7/7! against delta and delta^8/8! against 1, are then below 2.0e-16 and
+/// 2.5e-21 relative (round-off).
+const SMALL_TURN_SERIES_MAX: f64 = 0.01;
+
+/// (sin, cos) of `base + delta` from `base_sin_cos` = (sin, cos) of `base`, by the angle-sum
+/// formulas with the Taylor series of sin and cos of `delta` when `|delta|` is at most
+/// [`SMALL_TURN_SERIES_MAX`] (a panel turned by the beam slope), directly otherwise.
+pub(super) fn sin_cos_turned(base_sin_cos: (f64, f64), base: f64, delta: f64) -> (f64, f64) {
+    // NaN takes the direct form (and stays NaN).
+    if delta.is_nan() || delta.abs() > SMALL_TURN_SERIES_MAX {
+        return (base + delta).sin_cos();
+    }
+    let d2 = delta * delta;
+    let sd = delta * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0));
+    let cd = 1.0 - 0.5 * d2 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0));
+    let (sb, cb) = base_sin_cos;
+    (sb * cd + cb * sd, cb * cd - sb * sd)
+}
+
 /// The beam at station `s_m`, checked finite.
 pub(super) fn beam_at(d: &dyn BeamDeformation, s_m: f64) -> ModelResult<BeamPoint> {
     let b = d.at(s_m);
@@ -150,4 +175,30 @@ pub(super) fn beam_at(d: &dyn BeamDeformation, s_m: f64) -> ModelResult<BeamPoin
         require_finite(v, what)?;
     }
     Ok(b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The series form agrees with the library's sin and cos of the sum to round-off
+    /// (analytic: the neglected Taylor terms are below 2e-16 relative at the series limit), and
+    /// beyond the limit it is the library's value.
+    #[test]
+    fn analytic_sin_cos_turned_matches_the_sum() {
+        // A few units in the last place of values of order one.
+        const ROUND_OFF: f64 = 1e-15;
+        for base in [-0.3, -0.05, 0.0, 0.0812, 0.4] {
+            let bsc = f64::sin_cos(base);
+            for delta in [-0.01, -3e-3, -1e-6, 0.0, 2e-5, 7e-4, 0.0099, 0.01] {
+                let (s, c) = sin_cos_turned(bsc, base, delta);
+                let (se, ce) = (base + delta).sin_cos();
+                assert!((s - se).abs() < ROUND_OFF, "sin {base} {delta}");
+                assert!((c - ce).abs() < ROUND_OFF, "cos {base} {delta}");
+            }
+            assert_eq!(sin_cos_turned(bsc, base, 0.02), (base + 0.02).sin_cos());
+            let nan = sin_cos_turned(bsc, base, f64::NAN);
+            assert!(nan.0.is_nan() && nan.1.is_nan());
+        }
+    }
 }
