@@ -111,6 +111,7 @@ impl Aero {
             for (k, &run_factor) in runs.iter().enumerate().take(n) {
                 let xi = -0.5 * plate.chord_m + (k as f64 + 0.5) * dl;
                 let panel = Panel {
+                    index: None,
                     s_m: plate.hinge_s_m + xi * cs,
                     z_m: plate.hinge_z_m + beam.w_m + xi * sn,
                     len_m: dl,

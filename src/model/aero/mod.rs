@@ -70,6 +70,12 @@ pub trait WallTemperature {
     /// Wall temperature (K) of the upper (`upper` = true) or lower surface at station `s_m`.
     /// For the control surfaces `upper` is the face and `s_m` the station of the point.
     fn t_wall_k(&self, upper: bool, s_m: f64) -> f64;
+
+    /// [`WallTemperature::t_wall_k`] at the mid-station `s_m` of fuselage panel `panel` (in the
+    /// order of [`Aero::panel_stations`]), for a wall that keeps those values at hand.
+    fn t_wall_panel_k(&self, upper: bool, _panel: usize, s_m: f64) -> f64 {
+        self.t_wall_k(upper, s_m)
+    }
 }
 
 /// The same wall temperature everywhere (K).
@@ -318,6 +324,12 @@ impl Aero {
         &self.geometry
     }
 
+    /// The mid-stations (m) of the fuselage panels, nose to tail (one upper and one lower panel
+    /// at each).
+    pub fn panel_stations(&self) -> impl Iterator<Item = f64> + '_ {
+        self.breaks.windows(2).map(|w| 0.5 * (w[0] + w[1]))
+    }
+
     /// The fixed stations (m) at which every evaluation reads the beam: the panels'
     /// mid-stations, the Gauss points of their loads in the generalized forces, the cowl lip
     /// and the control-surface hinges (for [`crate::model::structure::Structure::tabulate_stations`]).
@@ -529,7 +541,7 @@ impl Aero {
             let ds = s1 - s0;
             let beam = beam_at(inp.deformation, sm)?;
             // upper surface, from the nose
-            let pu = Panel::fuselage(true, sm, rigid_upper, &beam);
+            let pu = Panel::fuselage(true, i, sm, rigid_upper, &beam);
             upper.turn_to(pu.theta(alpha))?;
             let fu = self.panel_force(ctx, &pu, &upper.state)?;
             sums.add(&fu, (pu.s_m, pu.z_m), ctx.cg);
@@ -546,7 +558,7 @@ impl Aero {
                 LowerPart::Nacelle => &mut means.nacelle,
                 LowerPart::Aftbody => &mut means.aftbody,
             };
-            let pl = Panel::fuselage(false, sm, rigid_lower, &beam);
+            let pl = Panel::fuselage(false, i, sm, rigid_lower, &beam);
             let state = match part {
                 LowerPart::Forebody | LowerPart::Nacelle => {
                     if part == LowerPart::Nacelle

@@ -16,6 +16,8 @@ pub(super) struct Panel {
     pub z_m: f64,
     /// Surface length (m).
     pub len_m: f64,
+    /// Index of the fuselage panel (None on a control surface).
+    pub index: Option<usize>,
     /// Downward inclination going aft (rad), and its (sin, cos).
     pub sigma: f64,
     pub sin_cos: (f64, f64),
@@ -59,10 +61,11 @@ impl RigidPanel {
 }
 
 impl Panel {
-    /// A fuselage panel at mid-station `sm` of the rigid panel `r`, deformed by `beam`. The
-    /// skin is inextensible: the panel keeps its rigid length and turns by the beam slope.
-    pub fn fuselage(upper: bool, sm: f64, r: &RigidPanel, beam: &BeamPoint) -> Panel {
+    /// Fuselage panel `index` at mid-station `sm` of the rigid panel `r`, deformed by `beam`.
+    /// The skin is inextensible: the panel keeps its rigid length and turns by the beam slope.
+    pub fn fuselage(upper: bool, index: usize, sm: f64, r: &RigidPanel, beam: &BeamPoint) -> Panel {
         Panel {
+            index: Some(index),
             s_m: sm,
             z_m: r.rigid.0 + beam.w_m,
             len_m: r.len_m,
@@ -127,7 +130,10 @@ impl Aero {
         let unsteady = (-dp_u * p.len_m * ns, -dp_u * p.len_m * nz);
         // viscous: mean wall shear over the panel, along the surface in the flow direction (aft)
         let viscous = if self.options.viscous {
-            let t_w = inp.wall.t_wall_k(p.upper, p.s_m);
+            let t_w = match p.index {
+                Some(i) => inp.wall.t_wall_panel_k(p.upper, i, p.s_m),
+                None => inp.wall.t_wall_k(p.upper, p.s_m),
+            };
             let tau = panel_mean_shear_pa(st, p.run_factor, t_w, &self.bl)?;
             let (sn, cs) = sin_cos;
             (tau * p.len_m * cs, tau * p.len_m * sn)

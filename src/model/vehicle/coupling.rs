@@ -153,11 +153,14 @@ impl SlowModels {
             )
             .ok()
         };
-        StationWall {
+        let mut wall = StationWall {
             upper: profile(up),
             lower: profile(lo),
             default_k: plant.aero.options().default_wall_k,
-        }
+            panels: Vec::new(),
+        };
+        wall.tabulate(plant.aero.panel_stations());
+        wall
     }
 
     /// [`SlowModels::wall`] written into `wall` in place (no allocation) when its profiles
@@ -178,7 +181,9 @@ impl SlowModels {
                 _ => false,
             };
         }
-        if !in_place {
+        if in_place {
+            wall.tabulate(plant.aero.panel_stations());
+        } else {
             *wall = self.wall(plant);
         }
     }
@@ -319,4 +324,40 @@ fn structure_profile_into(
         pts.iter().map(|p| p.0),
         pts.iter().map(|p| p.1 / p.2 as f64),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::aero::WallTemperature;
+    use crate::model::config::{parse, DEFAULT_VEHICLE_JSON};
+    use crate::model::thermal::ConstantFlux;
+
+    /// The wall's panel table is a cache: after the TPS has heated unevenly and the wall was
+    /// refreshed in place, and when it is built anew, every panel reads the profile's value to
+    /// the bit, on both surfaces.
+    #[test]
+    fn analytic_panel_wall_table_matches_the_profiles() {
+        let plant = Plant::from_config(&parse(DEFAULT_VEHICLE_JSON).unwrap()).unwrap();
+        let mut models = SlowModels::new(&plant, 300.0, 1000.0, 0.0);
+        let mut wall = models.wall(&plant);
+        // seed 000's case-1 flux (15 BTU/ft^2/s) for 30 s: the stations' surfaces heat apart
+        let flux = ConstantFlux(15.0 * crate::model::constants::W_M2_PER_BTU_FT2_S);
+        plant
+            .thermal
+            .step(&mut models.thermal, 30.0, &flux)
+            .unwrap();
+        models.refresh_wall(&plant, &mut wall);
+        for w in [&wall, &models.wall(&plant)] {
+            let stations: Vec<f64> = plant.aero.panel_stations().collect();
+            assert_eq!(w.panels.len(), stations.len());
+            for (i, s) in stations.iter().enumerate() {
+                for upper in [true, false] {
+                    let (a, b) = (w.t_wall_panel_k(upper, i, *s), w.t_wall_k(upper, *s));
+                    assert_eq!(a.to_bits(), b.to_bits(), "panel {i} upper {upper}");
+                    assert!(a > 300.0, "panel {i} was heated");
+                }
+            }
+        }
+    }
 }

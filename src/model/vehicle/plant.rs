@@ -129,12 +129,39 @@ pub struct StationWall {
     pub upper: Option<TemperatureProfile>,
     pub lower: Option<TemperatureProfile>,
     pub default_k: f64,
+    /// (mid-station m, upper K, lower K) of each fuselage panel, from the profiles
+    /// ([`StationWall::tabulate`]; empty: not tabulated).
+    pub panels: Vec<(f64, f64, f64)>,
+}
+
+impl StationWall {
+    /// Fills the panel table at the mid-stations `stations_m` from the profiles (after they
+    /// changed; no allocation once it has grown).
+    pub fn tabulate(&mut self, stations_m: impl Iterator<Item = f64>) {
+        let mut t = std::mem::take(&mut self.panels);
+        t.clear();
+        t.extend(stations_m.map(|s| (s, self.t_wall_k(true, s), self.t_wall_k(false, s))));
+        self.panels = t;
+    }
 }
 
 impl WallTemperature for StationWall {
     fn t_wall_k(&self, upper: bool, s_m: f64) -> f64 {
         let profile = if upper { &self.upper } else { &self.lower };
         profile.as_ref().map_or(self.default_k, |p| p.at(s_m))
+    }
+
+    fn t_wall_panel_k(&self, upper: bool, panel: usize, s_m: f64) -> f64 {
+        match self.panels.get(panel) {
+            Some(&(s, t_upper, t_lower)) if s == s_m => {
+                if upper {
+                    t_upper
+                } else {
+                    t_lower
+                }
+            }
+            _ => self.t_wall_k(upper, s_m),
+        }
     }
 }
 
