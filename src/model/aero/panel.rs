@@ -149,10 +149,10 @@ impl Aero {
     }
 }
 
-/// Largest turn `delta` (rad) for which [`sin_cos_turned`] uses the series: the first
-/// neglected terms, delta^7/7! against delta and delta^8/8! against 1, are then below 2.0e-16 and
-/// 2.5e-21 relative (round-off).
-const SMALL_TURN_SERIES_MAX: f64 = 0.01;
+/// Largest turn `delta` (rad) for which [`sin_cos_turned`] uses the series (beam slopes reach
+/// a few hundredths of a radian): the first neglected terms, delta^11/11! against delta and
+/// delta^12/12! against 1, are then below 2.6e-18 and 2.1e-21 relative (below round-off).
+const SMALL_TURN_SERIES_MAX: f64 = 0.1;
 
 /// (sin, cos) of `base + delta` from `base_sin_cos` = (sin, cos) of `base`, by the angle-sum
 /// formulas with the Taylor series of sin and cos of `delta` when `|delta|` is at most
@@ -163,8 +163,11 @@ pub(super) fn sin_cos_turned(base_sin_cos: (f64, f64), base: f64, delta: f64) ->
         return (base + delta).sin_cos();
     }
     let d2 = delta * delta;
-    let sd = delta * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0));
-    let cd = 1.0 - 0.5 * d2 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0));
+    // sin d = d (1 - d^2/(2 3) (1 - d^2/(4 5) (1 - d^2/(6 7) (1 - d^2/(8 9)))))
+    let sd = delta * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0 * (1.0 - d2 / 72.0))));
+    // cos d = 1 - d^2/2 (1 - d^2/(3 4) (1 - d^2/(5 6) (1 - d^2/(7 8) (1 - d^2/(9 10)))))
+    let cd = 1.0
+        - 0.5 * d2 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0 * (1.0 - d2 / 90.0))));
     let (sb, cb) = base_sin_cos;
     (sb * cd + cb * sd, cb * cd - sb * sd)
 }
@@ -188,7 +191,7 @@ mod tests {
     use super::*;
 
     /// The series form agrees with the library's sin and cos of the sum to round-off
-    /// (analytic: the neglected Taylor terms are below 2e-16 relative at the series limit), and
+    /// (analytic: the neglected Taylor terms are below 3e-18 relative at the series limit), and
     /// beyond the limit it is the library's value.
     #[test]
     fn analytic_sin_cos_turned_matches_the_sum() {
@@ -196,13 +199,15 @@ mod tests {
         const ROUND_OFF: f64 = 1e-15;
         for base in [-0.3, -0.05, 0.0, 0.0812, 0.4] {
             let bsc = f64::sin_cos(base);
-            for delta in [-0.01, -3e-3, -1e-6, 0.0, 2e-5, 7e-4, 0.0099, 0.01] {
+            for delta in [
+                -0.1, -0.03, -3e-3, -1e-6, 0.0, 2e-5, 7e-4, 0.0099, 0.06, 0.1,
+            ] {
                 let (s, c) = sin_cos_turned(bsc, base, delta);
                 let (se, ce) = (base + delta).sin_cos();
                 assert!((s - se).abs() < ROUND_OFF, "sin {base} {delta}");
                 assert!((c - ce).abs() < ROUND_OFF, "cos {base} {delta}");
             }
-            assert_eq!(sin_cos_turned(bsc, base, 0.02), (base + 0.02).sin_cos());
+            assert_eq!(sin_cos_turned(bsc, base, 0.2), (base + 0.2).sin_cos());
             let nan = sin_cos_turned(bsc, base, f64::NAN);
             assert!(nan.0.is_nan() && nan.1.is_nan());
         }
