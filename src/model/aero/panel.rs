@@ -175,6 +175,10 @@ pub(super) fn sin_cos_turned(base_sin_cos: (f64, f64), base: f64, delta: f64) ->
 /// The beam at station `s_m`, checked finite.
 pub(super) fn beam_at(d: &dyn BeamDeformation, s_m: f64) -> ModelResult<BeamPoint> {
     let b = d.at(s_m);
+    // v * 0 is 0 for finite v and NaN otherwise: one test for the usual case.
+    if b.w_m * 0.0 + b.slope * 0.0 + b.w_dot_m_s * 0.0 + b.slope_dot * 0.0 == 0.0 {
+        return Ok(b);
+    }
     for (v, what) in [
         (b.w_m, "beam deflection"),
         (b.slope, "beam slope"),

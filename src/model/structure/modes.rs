@@ -62,7 +62,7 @@ pub struct Modes {
     /// `[i * (grid_intervals + 1) + k]`.
     grid: Vec<ShapeDerivs>,
     /// The tabulated stations of [`BasisTables::stations_m`] (sorted) and the grid
-    /// interpolation of shape and slope there, mode-major `[i * stations + k]`: the same numbers
+    /// interpolation of shape and slope there, station-major `[k * modes + i]`: the same numbers
     /// the interpolation gives at those stations (to the bit), looked up instead of recomputed.
     stations_m: Vec<f64>,
     at_stations: Vec<[f64; 2]>,
@@ -407,13 +407,20 @@ impl Modes {
     fn tabulate(&mut self) {
         let mut table = std::mem::take(&mut self.at_stations);
         table.clear();
-        for i in 0..self.count() {
-            for &s in &self.stations_m {
-                let (v, _) = self.located(s);
+        for &s in &self.stations_m {
+            let (v, _) = self.located(s);
+            for i in 0..self.count() {
                 table.push([self.interp(i, v.k, &v.w, 0), self.interp(i, v.k, &v.w, 1)]);
             }
         }
         self.at_stations = table;
+    }
+
+    /// Shape and slope of every mode at tabulated station `k`.
+    #[inline]
+    fn tabulated(&self, k: usize) -> &[[f64; 2]] {
+        let n = self.count();
+        &self.at_stations[k * n..(k + 1) * n]
     }
 
     /// Index of `s_m` among the tabulated stations (exact match), if it is one. `hint` is where
@@ -432,25 +439,6 @@ impl Modes {
             hint.set(k);
         }
         found
-    }
-
-    /// Shape and slope of mode `i` at `s_m`: the table at a tabulated station, else the grid
-    /// interpolation (the same numbers either way).
-    #[inline]
-    fn shape_and_slope(&self, i: usize, at: Option<usize>, v: &Located) -> [f64; 2] {
-        match at {
-            Some(k) => self.at_stations[i * self.stations_m.len() + k],
-            None => [self.interp(i, v.k, &v.w, 0), self.interp(i, v.k, &v.w, 1)],
-        }
-    }
-
-    /// The Hermite weights of `s_m`, computed only off the table.
-    #[inline]
-    fn located_unless_tabulated(&self, s_m: f64, hint: &Cell<usize>) -> (Option<usize>, Located) {
-        match self.station(s_m, hint) {
-            Some(k) => (Some(k), Located { k: 0, w: [0.0; 4] }),
-            None => (None, self.located(s_m).0),
-        }
     }
 
     /// Grid interval and local coordinate t in [0, 1] of `s_m` (clamped to [0, L]).
@@ -544,9 +532,18 @@ impl Modes {
 
     #[inline]
     fn accumulate(&self, s_m: f64, weight: f64, out: &mut [f64], hint: &Cell<usize>) {
-        let (at, v) = self.located_unless_tabulated(s_m, hint);
-        for (i, o) in out.iter_mut().enumerate() {
-            *o += weight * self.shape_and_slope(i, at, &v)[0];
+        match self.station(s_m, hint) {
+            Some(k) => {
+                for (o, t) in out.iter_mut().zip(self.tabulated(k)) {
+                    *o += weight * t[0];
+                }
+            }
+            None => {
+                let (v, _) = self.located(s_m);
+                for (i, o) in out.iter_mut().enumerate() {
+                    *o += weight * self.interp(i, v.k, &v.w, 0);
+                }
+            }
         }
     }
 
@@ -619,19 +616,33 @@ impl<'a> ModalDeformation<'a> {
 
 impl BeamDeformation for ModalDeformation<'_> {
     fn at(&self, s_m: f64) -> BeamPoint {
-        let (at, v) = self.modes.located_unless_tabulated(s_m, &self.hint);
+        let modes = self.modes;
         let mut p = BeamPoint::default();
-        let n = self
-            .modes
-            .count()
-            .min(self.eta.len())
-            .min(self.eta_dot.len());
-        for i in 0..n {
-            let [phi, dphi] = self.modes.shape_and_slope(i, at, &v);
-            p.w_m += phi * self.eta[i];
-            p.slope += dphi * self.eta[i];
-            p.w_dot_m_s += phi * self.eta_dot[i];
-            p.slope_dot += dphi * self.eta_dot[i];
+        let n = modes.count().min(self.eta.len()).min(self.eta_dot.len());
+        let (eta, eta_dot) = (&self.eta[..n], &self.eta_dot[..n]);
+        let mut add = |phi: f64, dphi: f64, e: f64, ed: f64| {
+            p.w_m += phi * e;
+            p.slope += dphi * e;
+            p.w_dot_m_s += phi * ed;
+            p.slope_dot += dphi * ed;
+        };
+        match modes.station(s_m, &self.hint) {
+            Some(k) => {
+                for ((t, e), ed) in modes.tabulated(k).iter().zip(eta).zip(eta_dot) {
+                    add(t[0], t[1], *e, *ed);
+                }
+            }
+            None => {
+                let (v, _) = modes.located(s_m);
+                for (i, (e, ed)) in eta.iter().zip(eta_dot).enumerate() {
+                    add(
+                        modes.interp(i, v.k, &v.w, 0),
+                        modes.interp(i, v.k, &v.w, 1),
+                        *e,
+                        *ed,
+                    );
+                }
+            }
         }
         p
     }
