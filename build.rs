@@ -509,11 +509,17 @@ fn generate_records(xml: &str) -> Result<String, String> {
         ));
     }
     s.push_str(&format!(
-        "impl Inputs {{\n    /// The number of inputs.\n    pub const COUNT: usize = {};\n    /// The inputs in declaration order.\n    pub fn values(&self) -> [f64; {0}] {{\n        [{}]\n    }}\n}}\n",
+        "impl Inputs {{\n    /// The number of inputs.\n    pub const COUNT: usize = {};\n    /// The inputs in declaration order.\n    pub fn values(&self) -> [f64; {0}] {{\n        [{}]\n    }}\n    /// The inputs from their values in declaration order (the inverse of `values`).\n    pub fn from_values(v: &[f64; {0}]) -> Inputs {{\n        Inputs {{ {} }}\n    }}\n}}\n",
         inputs.len(),
         inputs
             .iter()
             .map(|v| format!("self.{}", v.name))
+            .collect::<Vec<_>>()
+            .join(", "),
+        inputs
+            .iter()
+            .enumerate()
+            .map(|(i, v)| format!("{}: v[{i}]", v.name))
             .collect::<Vec<_>>()
             .join(", ")
     ));

@@ -45,6 +45,17 @@ fn scenario(method: i32, step: f64, dynamic: bool) -> Scenario {
 
 /// The compared quantities at every communication point of the default experiment.
 fn run(method: i32, step: f64, dynamic: bool) -> Vec<Row> {
+    run_with(method, step, dynamic, |_| 0.0)
+}
+
+/// A 0.2 deg, 0.5 Hz elevator sine sampled at every communication point (rad) at step `k`: an
+/// input that changes every step, as a controller in the loop makes it.
+fn every_step(k: usize) -> f64 {
+    0.2f64.to_radians() * (std::f64::consts::TAU * 0.5 * k as f64 * H).sin()
+}
+
+/// [`run`] with `extra(k)` (rad) added to the doublet's elevator at communication step `k`.
+fn run_with(method: i32, step: f64, dynamic: bool, extra: impl Fn(usize) -> f64) -> Vec<Row> {
     let mut sim = Simulation::new(DEFAULT_VEHICLE_JSON, &scenario(method, step, dynamic), 0.0)
         .expect("initialization");
     let pick = |sim: &Simulation| {
@@ -76,7 +87,7 @@ fn run(method: i32, step: f64, dynamic: bool) -> Vec<Row> {
             de = a.to_radians();
         }
         let inp = Inputs {
-            delta_elevator: de,
+            delta_elevator: de + extra(k),
             ..Inputs::default()
         };
         sim.do_step(k as f64 * H, H, &inp).expect("step");
@@ -127,6 +138,23 @@ fn ref_exponential_integrator_meets_the_accuracy_targets() {
     let reference = run(4, 5e-4, false);
     for (name, method) in [("RK4", 4), ("exponential", 6)] {
         let e = errors(run(method, H, false).iter(), &reference);
+        show(name, &e, 8);
+        if method == 6 {
+            assert_targets(&e);
+        }
+    }
+}
+
+/// The same targets with an input that changes at every communication point (the doublet plus
+/// [`every_step`]): the exponential integrator moves its history onto each new input instead
+/// of restarting (measured: rigid body 9e-7 (alpha) to 2.5e-6 (h), eta_3 2.1e-4 of the
+/// excursions; RK4: 2.6e-5 (Q), 3.3e-2).
+#[test]
+#[ignore = "slow: 40 000 reference RK4 steps; run with cargo test --release -- --ignored"]
+fn ref_exponential_integrator_meets_the_targets_with_an_input_changing_every_step() {
+    let reference = run_with(4, 5e-4, false, every_step);
+    for (name, method) in [("RK4", 4), ("exponential", 6)] {
+        let e = errors(run_with(method, H, false, every_step).iter(), &reference);
         show(name, &e, 8);
         if method == 6 {
             assert_targets(&e);
@@ -235,6 +263,34 @@ fn repeat_exponential_integrator_restores_bit_for_bit() {
         assert_eq!(a.outputs(), b.outputs());
         assert_eq!(a.state(), b.state());
     }
+}
+
+/// With an input that changes at every step (the history moved onto each new input), a save
+/// and a restore into a fresh simulation, given the next step's input as the importer set it
+/// before restoring, continue bit for bit.
+#[test]
+fn repeat_restore_with_an_input_changing_every_step_is_bit_for_bit() {
+    let input = |k: usize| Inputs {
+        delta_elevator: every_step(k),
+        ..Inputs::default()
+    };
+    let steps = |from: usize, to: usize, sim: &mut Simulation| {
+        for k in from..to {
+            sim.do_step(k as f64 * H, H, &input(k)).expect("step");
+        }
+    };
+    let sc = scenario(6, H, false);
+    let mut a = Simulation::new(DEFAULT_VEHICLE_JSON, &sc, 0.0).expect("initialization");
+    steps(0, 50, &mut a);
+    let mut saved = Words::default();
+    a.save(&mut saved).expect("save");
+    let mut b = Simulation::new(DEFAULT_VEHICLE_JSON, &sc, 0.0).expect("initialization");
+    b.restore(&mut Words::reading(&saved.words), &input(50))
+        .expect("restore");
+    steps(50, 80, &mut a);
+    steps(50, 80, &mut b);
+    assert_eq!(a.outputs(), b.outputs());
+    assert_eq!(a.state(), b.state());
 }
 
 /// Simulations with the exponential integrator on several threads are bit-identical to a

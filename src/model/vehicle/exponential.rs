@@ -104,6 +104,27 @@ impl EtdState {
         self.h_prev = 0.0;
     }
 
+    /// Moves the history onto new inputs: f at the previous points gains the jump
+    /// `f_new - f_old` that the inputs made at the present point (f there with the new and with
+    /// the history's inputs). The shifted values differ from f at the previous points with the
+    /// new inputs by O(h |du|) (the change of df/du along the last two steps), which enters a
+    /// step as O(h^2 |du|): the order of the restart it replaces, without its second
+    /// evaluation.
+    pub fn shift_history(&mut self, f_new: &[f64], f_old: &[f64]) {
+        for f in [&mut self.f_prev, &mut self.f_prev2] {
+            if f.len() == f_new.len() && f.len() == f_old.len() {
+                for ((v, n), o) in f.iter_mut().zip(f_new).zip(f_old) {
+                    *v += n - o;
+                }
+            }
+        }
+    }
+
+    /// Whether a previous point is kept.
+    pub fn has_history(&self) -> bool {
+        !self.x_prev.is_empty()
+    }
+
     /// The step to take for a requested step `h`: the previous step when `h` differs from it
     /// by round-off only (communication points summed in floating point), so that the history
     /// and the cached matrix functions stay usable.

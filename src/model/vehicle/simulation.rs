@@ -71,6 +71,11 @@ struct Workspace {
     /// inputs have not changed (it saves one of the five evaluations of a short doStep).
     first_dx: Vec<f64>,
     first_inputs: Option<Inputs>,
+    /// dx/dt at the current state with the inputs of the integrator's history
+    /// (`state.step_inputs`), when `held_valid`: what an input change at the next step shifts
+    /// the history by (see [`super::exponential::EtdState::shift_history`]).
+    held_dx: Vec<f64>,
+    held_valid: bool,
 }
 
 /// The full right-hand side: the control law, the vehicle, the autopilot's integrator rates
@@ -332,7 +337,13 @@ impl Simulation {
     /// Takes new values of the tunable parameters (the autopilot gains).
     pub fn set_tunable(&mut self, s: &Scenario) {
         let t = s.tunables();
-        self.law.gains = gains_of(&t);
+        let gains = gains_of(&t);
+        if gains != self.law.gains {
+            // f jumps with the control law: the multistep history ends here
+            self.state.fast.etd.forget_history();
+            self.ws.held_valid = false;
+        }
+        self.law.gains = gains;
         self.scenario.set_tunables(&t);
         self.ws.first_inputs = None; // the gains change the control law
     }
@@ -385,7 +396,12 @@ impl Simulation {
                 break;
             }
         }
-        self.update_outputs(inputs).map_err(|error| StepFailure {
+        let r = self.update_outputs(inputs);
+        self.ws.held_valid = r.is_ok();
+        if r.is_ok() {
+            self.ws.held_dx.clone_from(&self.ws.first_dx);
+        }
+        r.map_err(|error| StepFailure {
             t_last_good_s: self.state.fast.t_s,
             error,
         })
@@ -394,19 +410,40 @@ impl Simulation {
     /// Integrates the fast state to `t_b` with the inputs held.
     fn integrate(&mut self, t_b: f64, inputs: &Inputs) -> Result<(), StepFailure> {
         let values = inputs.values();
-        let held = &mut self.state.step_inputs;
+        let mut cached = self.ws.first_inputs.take() == Some(*inputs);
+        let held = &self.state.step_inputs;
         if !held
             .iter()
             .map(|v| v.to_bits())
             .eq(values.iter().map(|v| v.to_bits()))
         {
-            // f jumps with the inputs: the multistep history ends here (a cached first stage
-            // from reading outputs after the change is the same evaluation, and stays usable).
-            self.state.fast.etd.forget_history();
+            // f jumps with the inputs. With f at the present state under the history's inputs
+            // at hand, the history moves onto the new inputs (one evaluation, the step's first
+            // stage, which a read of the outputs after the change may already have made);
+            // without it the multistep history ends here.
+            let etd = &mut self.state.fast.etd;
+            if self.ws.held_valid && etd.has_history() {
+                if !cached {
+                    let x = &self.state.fast.x;
+                    self.ws.first_dx.resize(x.len(), 0.0);
+                    rhs!(self, inputs)
+                        .eval(x, &mut self.ws.first_dx, &mut self.ws.scratch)
+                        .map_err(|error| StepFailure {
+                            t_last_good_s: self.state.fast.t_s,
+                            error,
+                        })?;
+                    cached = true;
+                }
+                etd.shift_history(&self.ws.first_dx, &self.ws.held_dx);
+            } else {
+                etd.forget_history();
+            }
+            let held = &mut self.state.step_inputs;
             held.clear();
             held.extend_from_slice(&values);
         }
-        let cached = self.ws.first_inputs.take() == Some(*inputs);
+        // the state moves: f under the history's inputs is known again at the end of the step
+        self.ws.held_valid = false;
         let first = cached.then_some(self.ws.first_dx.as_slice());
         let rhs = rhs!(self, inputs);
         let scratch = &mut self.ws.scratch;
@@ -537,6 +574,19 @@ impl Simulation {
         self.slow.modes = modes;
         self.slow.wall = st.models.wall(plant);
         self.state = st;
+        // f under the history's inputs, as the saved run had it at hand after its last step.
+        self.ws.held_valid = false;
+        if let Ok(u) = <&[f64; Inputs::COUNT]>::try_from(self.state.step_inputs.as_slice()) {
+            let held = Inputs::from_values(u);
+            let x = &self.state.fast.x;
+            self.ws.held_dx.resize(x.len(), 0.0);
+            if rhs!(self, &held)
+                .eval(x, &mut self.ws.held_dx, &mut self.ws.scratch)
+                .is_ok()
+            {
+                self.ws.held_valid = true;
+            }
+        }
         // The outputs at the restored state with the saved inputs. An evaluation that fails
         // there (inputs set beyond the envelope just before the save) does not make the state
         // invalid: the importer's values come from the saved state, and the next step reports
@@ -573,6 +623,9 @@ impl Simulation {
         for e in self.vehicle.layout.eta_dot() {
             self.state.fast.x[e] = 0.0;
         }
+        // the state jumped: the multistep history does not belong to it
+        self.state.fast.etd.forget_history();
+        self.ws.held_valid = false;
         self.ws.first_inputs = None;
         self.update_outputs(&Inputs::default())
     }
