@@ -6,7 +6,10 @@
 //! initialization time (instantiate to the end of initialization, trim included, median of 7).
 //! Also: the cost of one derivative evaluation (in-process, at the trim), the per-evaluation
 //! cost against the retained modes (1 to 10) and the cost of a 1 s TPS step against the nodes per
-//! layer (32 to 256), each with its fitted exponent, and the machine (CPU model, logical cores).
+//! layer (32 to 256), each with its fitted exponent, and the machine (CPU model, logical cores);
+//! the wall time of a two-hour cruise (1 s communication steps, one run); and the 0.01 s rows
+//! again with an elevator input that changes at every step (a sine on the doublet, as a
+//! controller in the loop makes it), against RK4 at the reference step with the same input.
 //! The README's "Performance" table is this program's output.
 
 #[path = "../tests/support/fmu.rs"]
@@ -25,6 +28,8 @@ use HypersonicVehicle::model::vehicle::plant::{
 use HypersonicVehicle::model::vehicle::{default_scenario, Inputs, Simulation};
 
 const STOP_S: f64 = 20.0;
+/// The long cruise (s).
+const CRUISE_S: f64 = 7200.0;
 const REFERENCE_STEP_S: f64 = 5e-4;
 const COMPARED: [&str; 6] = [
     "velocity",
@@ -38,10 +43,35 @@ const COMPARED: [&str; 6] = [
 /// Classical Runge-Kutta's `integrator_method` (the reference, and an option).
 const RK4: i32 = 4;
 
+/// The elevator input of the experiment: the doublet, plus (`every_step`) a 0.2 deg, 0.5 Hz
+/// sine sampled at every communication point, an input that changes at every step as a
+/// controller in the loop makes it (rad).
+fn elevator_input(t: f64, every_step: bool) -> f64 {
+    let doublet = if (2.0..3.0).contains(&(t + 1e-9)) {
+        1f64.to_radians()
+    } else if (3.0..4.0).contains(&(t + 1e-9)) {
+        -1f64.to_radians()
+    } else {
+        0.0
+    };
+    let sine = 0.2f64.to_radians() * (std::f64::consts::TAU * 0.5 * t).sin();
+    doublet + if every_step { sine } else { 0.0 }
+}
+
 /// Runs the experiment at communication step `h` (with `integrator_method` and
 /// `integrator_step`, if given); returns the wall time (s) and the compared outputs at every
 /// 0.1 s.
 fn run(h: f64, method: Option<i32>, integrator_step: Option<f64>) -> (f64, Vec<Vec<f64>>) {
+    run_input(h, method, integrator_step, false)
+}
+
+/// [`run`], with the sine of [`elevator_input`] added when `every_step`.
+fn run_input(
+    h: f64,
+    method: Option<i32>,
+    integrator_step: Option<f64>,
+    every_step: bool,
+) -> (f64, Vec<Vec<f64>>) {
     let uri = fmu::resource_uri();
     let elevator = fmu::vr("delta_elevator");
     let vrs: Vec<u32> = COMPARED.iter().map(|n| fmu::vr(n)).collect();
@@ -71,13 +101,7 @@ fn run(h: f64, method: Option<i32>, integrator_step: Option<f64>) -> (f64, Vec<V
             break;
         }
         let t = k as f64 * h;
-        let de = if (2.0..3.0).contains(&(t + 1e-9)) {
-            1f64.to_radians()
-        } else if (3.0..4.0).contains(&(t + 1e-9)) {
-            -1f64.to_radians()
-        } else {
-            0.0
-        };
+        let de = elevator_input(t, every_step);
         assert_eq!(f.set_real(&[elevator], &[de]), OK);
         f.t = t;
         assert_eq!(f.step(h), OK, "{}", f.log_text());
@@ -279,13 +303,22 @@ fn main() {
     }
     println!("; fitted exponent {:.2}", exponent(&tps));
     println!();
+    let cruise = {
+        let mut sim =
+            Simulation::new(DEFAULT_VEHICLE_JSON, &default_scenario(), 0.0).expect("trim");
+        let t0 = Instant::now();
+        for k in 0..CRUISE_S as usize {
+            sim.do_step(k as f64, 1.0, &Inputs::default())
+                .expect("cruise step");
+        }
+        t0.elapsed().as_secs_f64()
+    };
+    println!(
+        "* two-hour cruise (the default scenario, autopilot on, fuel burning, 1 s communication \
+         steps, in process, one run): {cruise:.1} s"
+    );
     let (_, reference) = run(0.01, Some(RK4), Some(REFERENCE_STEP_S));
-    let excursion: Vec<f64> = (0..COMPARED.len())
-        .map(|j| {
-            let col = reference.iter().map(|r| r[j]);
-            col.clone().fold(f64::NEG_INFINITY, f64::max) - col.fold(f64::INFINITY, f64::min)
-        })
-        .collect();
+    let excursion = excursions(&reference);
     print!("| communication step (s) | integrator | real-time factor |");
     for n in COMPARED {
         print!(" {n} error / excursion |");
@@ -309,15 +342,68 @@ fn main() {
         } else {
             "exponential Adams (default)"
         };
-        print!("| {h} | {name} | {:.0} |", STOP_S / median(times));
-        for j in 0..COMPARED.len() {
-            let err = rows
-                .iter()
-                .zip(&reference)
-                .map(|(a, b)| (a[j] - b[j]).abs())
-                .fold(0.0, f64::max);
-            print!(" {:.1e} |", err / excursion[j]);
-        }
-        println!();
+        print_row(
+            &format!("| {h} | {name} |"),
+            &times,
+            &rows,
+            &reference,
+            &excursion,
+        );
     }
+    // An input changing at every step, against RK4 at the reference step with the same input.
+    let (_, reference) = run_input(0.01, Some(RK4), Some(REFERENCE_STEP_S), true);
+    let excursion = excursions(&reference);
+    for method in [None, Some(RK4)] {
+        let mut rows = Vec::new();
+        let times: Vec<f64> = (0..3)
+            .map(|_| {
+                let (t, r) = run_input(0.01, method, None, true);
+                rows = r;
+                t
+            })
+            .collect();
+        let name = if method.is_some() {
+            "RK4 (option), input changing every step"
+        } else {
+            "exponential Adams (default), input changing every step"
+        };
+        print_row(
+            &format!("| 0.01 | {name} |"),
+            &times,
+            &rows,
+            &reference,
+            &excursion,
+        );
+    }
+}
+
+/// Each compared output's excursion (max - min) over the reference run.
+fn excursions(reference: &[Vec<f64>]) -> Vec<f64> {
+    (0..COMPARED.len())
+        .map(|j| {
+            let col = reference.iter().map(|r| r[j]);
+            col.clone().fold(f64::NEG_INFINITY, f64::max) - col.fold(f64::INFINITY, f64::min)
+        })
+        .collect()
+}
+
+/// One table row: `head`, the real-time factor of the median wall time of `times`, and each
+/// output's largest deviation from `reference` relative to its excursion.
+fn print_row(
+    head: &str,
+    times: &[f64],
+    rows: &[Vec<f64>],
+    reference: &[Vec<f64>],
+    excursion: &[f64],
+) {
+    print!("{head} {:.0} |", STOP_S / median(times.to_vec()));
+    for j in 0..COMPARED.len() {
+        let err = rows
+            .iter()
+            .zip(reference)
+            .map(|(a, b)| (a[j] - b[j]).abs())
+            .fold(0.0, f64::max);
+        print!(" {:.1e} |", err / excursion[j]);
+    }
+    println!();
 }
