@@ -66,6 +66,30 @@ pub fn viscosity_sutherland_seed(t_k: f64) -> f64 {
         / (t_r + SUTHERLAND_S_SEED_DEG_R)
 }
 
+/// Start of [`inv_fifth_root`]: the bits of `x^(-1/5)` from those of `x` read as a (scaled,
+/// offset) base-2 logarithm: `bits(y) = (6/5) bits(1) - bits(x) / 5`, relative error below 8 %.
+const INV_FIFTH_ROOT_MAGIC: u64 = 0x3FF0_0000_0000_0000 / 5 * 6;
+/// Refinement steps of [`inv_fifth_root`]: cubically convergent, 8e-2 -> 6e-3 -> 2e-6 -> 1e-16
+/// (the error after a step is about 11 times the cube of the one before).
+const INV_FIFTH_ROOT_STEPS: usize = 3;
+
+/// `x^(-1/5)` for `x > 0`, to about 1 ulp, without `powf`: from the logarithmic start above,
+/// [`INV_FIFTH_ROOT_STEPS`] steps of `y <- y (1 + r/5 + 3 r^2/25)` with `r = 1 - x y^5` (the
+/// series of `(1 - r)^(-1/5)`, truncated after r^2). Zero, subnormal and non-finite `x` take
+/// `powf`.
+pub fn inv_fifth_root(x: f64) -> f64 {
+    if !(x.is_normal() && x > 0.0) {
+        return x.powf(-0.2);
+    }
+    let mut y = f64::from_bits(INV_FIFTH_ROOT_MAGIC - x.to_bits() / 5);
+    for _ in 0..INV_FIFTH_ROOT_STEPS {
+        let y2 = y * y;
+        let r = 1.0 - x * (y2 * y2 * y);
+        y += y * r * (0.2 + 0.12 * r);
+    }
+    y
+}
+
 /// Eckert reference temperature T* (K) for edge temperature `t_e_k`, edge Mach `m_e` and wall
 /// temperature `t_wall_k`.
 pub fn reference_temperature(t_e_k: f64, m_e: f64, t_wall_k: f64) -> f64 {
@@ -80,15 +104,27 @@ fn reference_state(
     t_wall_k: f64,
     props: &BoundaryLayerProps,
 ) -> ModelResult<(f64, f64, f64, f64)> {
-    for (v, what) in [
-        (edge.p_pa, "edge pressure"),
-        (edge.t_k, "edge temperature"),
-        (edge.mach, "edge Mach"),
-        (edge.v_m_s, "edge velocity"),
-        (run_length_m, "boundary-layer running length"),
-        (t_wall_k, "wall temperature"),
-    ] {
-        require_finite(v, what)?;
+    let all_finite = [
+        edge.p_pa,
+        edge.t_k,
+        edge.mach,
+        edge.v_m_s,
+        run_length_m,
+        t_wall_k,
+    ]
+    .iter()
+    .all(|v| v.is_finite());
+    if !all_finite {
+        for (v, what) in [
+            (edge.p_pa, "edge pressure"),
+            (edge.t_k, "edge temperature"),
+            (edge.mach, "edge Mach"),
+            (edge.v_m_s, "edge velocity"),
+            (run_length_m, "boundary-layer running length"),
+            (t_wall_k, "wall temperature"),
+        ] {
+            require_finite(v, what)?;
+        }
     }
     if !(edge.p_pa > 0.0 && edge.t_k > 0.0 && t_wall_k > 0.0 && run_length_m > 0.0) {
         return Err(ModelError::InvalidInput(format!(
@@ -124,7 +160,7 @@ pub fn turbulent_flat_plate(
     let re_ref = rho_ref * u_e * run_length_m / mu_ref;
     // u_e = 0 gives no friction and no convection (Re* = 0; the limit of tau and h is 0).
     let cf = if re_ref > 0.0 {
-        CF_TURBULENT_COEFF / re_ref.powf(0.2)
+        CF_TURBULENT_COEFF * inv_fifth_root(re_ref)
     } else {
         0.0
     };
@@ -155,7 +191,7 @@ pub fn wall_shear_times_run_fifth(
     let (_, rho_ref, mu_ref, u_e) = reference_state(edge, 1.0, t_wall_k, props)?;
     let re_per_m = rho_ref * u_e / mu_ref;
     Ok(if re_per_m > 0.0 {
-        0.5 * CF_TURBULENT_COEFF / re_per_m.powf(0.2) * rho_ref * u_e * u_e
+        0.5 * CF_TURBULENT_COEFF * inv_fifth_root(re_per_m) * rho_ref * u_e * u_e
     } else {
         0.0
     })
@@ -231,5 +267,29 @@ mod tests {
         assert!(turbulent_flat_plate(&edge, 0.0, 1000.0, &AIR).is_err());
         assert!(turbulent_flat_plate(&edge, 1.0, -1.0, &AIR).is_err());
         assert!(turbulent_flat_plate(&edge, f64::NAN, 1000.0, &AIR).is_err());
+    }
+
+    /// The fifth root equals `powf(-0.2)` to 2 ulps over 60 decades (10^7 points through all
+    /// the mantissas of 5 binades, where the start's error repeats, and decades beyond), up to
+    /// the difference of the exponents: `powf` takes -0.2 rounded to f64, -(1/5)(1 + 5.6e-17),
+    /// which moves x^(-1/5) by 1.1e-17 ln x (7.7e-16 at x = 1e-30).
+    #[test]
+    fn analytic_inv_fifth_root_equals_powf() {
+        const ULPS: f64 = 2.0 * f64::EPSILON;
+        const EXPONENT_OFFSET: f64 = 1.12e-17;
+        let check = |x: f64| {
+            let (a, b) = (inv_fifth_root(x), x.powf(-0.2));
+            let tol = ULPS + EXPONENT_OFFSET * x.ln().abs();
+            assert!((a / b - 1.0).abs() <= tol, "x {x}: {a} {b}");
+        };
+        let n = 10_000_000;
+        for i in 0..n {
+            check(1.0 + 31.0 * i as f64 / n as f64); // 1 to 32: five binades
+        }
+        for i in 0..6000 {
+            check(1e-30 * 1.023_293_f64.powi(i)); // 1e-30 to 1e30
+        }
+        assert_eq!(inv_fifth_root(32.0), 0.5);
+        assert!(inv_fifth_root(0.0).is_infinite() && inv_fifth_root(f64::NAN).is_nan());
     }
 }

@@ -172,18 +172,32 @@ impl SmallTurn {
         b[0] = beta1;
         r[0] = 1.0 / beta1;
         p[0] = 1.0;
+        // Every inner loop runs over all N indices with the terms past k masked off, so that
+        // its trip count is a constant and the compiler unrolls both levels into straight-line
+        // code (the sums are the same, in the same order, as over 0..=k).
         for k in 0..N - 1 {
             if k > 0 {
-                let s: f64 = (1..=k).map(|i| b[i] * r[k - i]).sum();
+                let mut s = 0.0;
+                for i in 1..N {
+                    if i <= k {
+                        s += b[i] * r[k - i];
+                    }
+                }
                 r[k] = -s * r[0];
             }
-            let b2: f64 = (0..=k).map(|i| b[i] * b[k - i]).sum();
-            let r2: f64 = (0..=k).map(|i| r[i] * r[k - i]).sum();
+            let (mut b2, mut r2, mut pq) = (0.0, 0.0, 0.0);
+            q[k] = gamma * (b[k] + r[k]);
+            for i in 0..N {
+                if i <= k {
+                    b2 += b[i] * b[k - i];
+                    r2 += r[i] * r[k - i];
+                    pq += p[i] * q[k - i];
+                }
+            }
             let constant = if k == 0 { gamma } else { 0.0 };
             let step = 1.0 / (k + 1) as f64;
             b[k + 1] = -(constant + h1 * b2 + h0 * r2) * step;
-            q[k] = gamma * (b[k] + r[k]);
-            p[k + 1] = (0..=k).map(|i| p[i] * q[k - i]).sum::<f64>() * step;
+            p[k + 1] = pq * step;
         }
         (b, p)
     }

@@ -25,12 +25,15 @@ pub fn area_change(
     } else {
         Branch::Subsonic
     };
-    let m2 = isentropic::mach_from_area_ratio(a_over_astar, gamma, branch).ok_or_else(|| {
-        ModelError::Envelope(format!(
-            "{what}: area ratio {area_ratio:.4} chokes the stream entering at Mach {m1:.4} \
+    // The exit Mach number from the entry one (on the same branch: a few Newton steps).
+    let m2 = isentropic::mach_from_area_ratio_near(a_over_astar, gamma, branch, m1).ok_or_else(
+        || {
+            ModelError::Envelope(format!(
+                "{what}: area ratio {area_ratio:.4} chokes the stream entering at Mach {m1:.4} \
              (A/A* would be {a_over_astar:.4} < 1; a supersonic diffuser unstarts)"
-        ))
-    })?;
+            ))
+        },
+    )?;
     let p2 = entry.p_pa * isentropic::pressure_ratio_between(m1, m2, gamma);
     let t2 = entry.t_k * isentropic::temperature_ratio_between(m1, m2, gamma);
     Ok(FlowState::from_p_t_mach(p2, t2, m2, gamma, r))
