@@ -22,6 +22,10 @@ pub struct NewtonOptions {
     pub fd_step: f64,
     /// Broyden updates of the Jacobian between finite-difference ones (see the module doc).
     pub broyden: bool,
+    /// One-sided (forward) differences from the residual already known at `x`: n evaluations
+    /// per Jacobian instead of 2n, with a truncation error of order `fd_step` relative instead
+    /// of its square, which only slows a Newton iteration by that factor per step.
+    pub forward_differences: bool,
 }
 
 /// A Broyden step must leave at most this fraction of the residual, else the Jacobian is
@@ -35,6 +39,7 @@ impl Default for NewtonOptions {
             max_iterations: 60,
             fd_step: 1e-6,
             broyden: false,
+            forward_differences: false,
         }
     }
 }
@@ -79,7 +84,7 @@ pub fn solve(
             });
         }
         if !(opts.broyden && have_jac) {
-            difference(&mut f, &x, scale, opts, &mut jac)?;
+            difference(&mut f, &x, &r, scale, opts, &mut jac)?;
             (have_jac, fresh) = (true, true);
         }
         let rhs = DVector::from_column_slice(&r);
@@ -145,27 +150,35 @@ pub fn solve(
     }
 }
 
-/// The Jacobian of `f` at `x` by central differences into `jac`.
+/// The Jacobian of `f` at `x` (where the residual is `r`) by central or, with
+/// [`NewtonOptions::forward_differences`], forward differences into `jac`.
 fn difference(
     f: &mut impl FnMut(&[f64], &mut [f64]) -> ModelResult<()>,
     x: &[f64],
+    r: &[f64],
     scale: &[f64],
     opts: &NewtonOptions,
     jac: &mut DMatrix<f64>,
 ) -> ModelResult<()> {
     let n = x.len();
     let mut rp = vec![0.0; n];
+    let mut rm = vec![0.0; n];
+    let mut xt = x.to_vec();
     for j in 0..n {
         let h = opts.fd_step * scale[j];
-        let mut xp = x.to_vec();
-        xp[j] += h;
-        f(&xp, &mut rp)?;
-        let mut xm = x.to_vec();
-        xm[j] -= h;
-        let mut rm = vec![0.0; n];
-        f(&xm, &mut rm)?;
+        xt[j] = x[j] + h;
+        f(&xt, &mut rp)?;
+        let width = if opts.forward_differences {
+            rm.copy_from_slice(r);
+            xt[j] - x[j] // the step as represented
+        } else {
+            xt[j] = x[j] - h;
+            f(&xt, &mut rm)?;
+            2.0 * h
+        };
+        xt[j] = x[j];
         for i in 0..n {
-            jac[(i, j)] = (rp[i] - rm[i]) / (2.0 * h);
+            jac[(i, j)] = (rp[i] - rm[i]) / width;
         }
     }
     Ok(())

@@ -13,34 +13,47 @@
 
 use std::f64::consts::PI;
 
-/// The n-th positive root (n >= 1) of cos(x) cosh(x) = 1, solved by bisection on the
-/// equivalent g(x) = cos x - 1/cosh x, which has exactly one root in [n pi, (n + 1) pi]
-/// (cos is monotone there and 1/cosh(x) < 1). Returns `None` for n = 0 (the rigid root 0).
+/// The n-th positive root (n >= 1) of cos(x) cosh(x) = 1, solved by Newton's method on the
+/// equivalent g(x) = cos x - 1/cosh x, safeguarded by bisection: g has exactly one root in
+/// [n pi, (n + 1) pi] (cos is monotone there and 1/cosh(x) < 1), a Newton step that leaves
+/// the bracket is replaced by the bisection of what is left of it. From (n + 1/2) pi (the
+/// asymptotic root) it takes 3 to 5 steps. Returns `None` for n = 0 (the rigid root 0).
 pub fn free_free_root(n: usize) -> Option<f64> {
     if n == 0 {
         return None;
     }
     let g = |x: f64| x.cos() - 1.0 / x.cosh();
+    // g'(x) = -sin x + tanh(x) / cosh(x).
+    let dg = |x: f64| -x.sin() + x.tanh() / x.cosh();
     let mut lo = n as f64 * PI;
     let mut hi = lo + PI;
-    let mut g_lo = g(lo);
+    let lo_negative = g(lo) < 0.0;
+    let mut x = lo + 0.5 * PI;
     for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if hi - lo <= 4.0 * f64::EPSILON * mid {
+        let gx = g(x);
+        if gx == 0.0 {
+            return Some(x);
+        }
+        if (gx < 0.0) == lo_negative {
+            lo = x;
+        } else {
+            hi = x;
+        }
+        let step = gx / dg(x);
+        if step.abs() <= 4.0 * f64::EPSILON * x {
+            return Some(x - step);
+        }
+        let newton = x - step;
+        x = if newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if hi - lo <= 4.0 * f64::EPSILON * x {
             break;
         }
-        let g_mid = g(mid);
-        if g_mid == 0.0 {
-            return Some(mid);
-        }
-        if (g_mid < 0.0) == (g_lo < 0.0) {
-            lo = mid;
-            g_lo = g_mid;
-        } else {
-            hi = mid;
-        }
     }
-    Some(0.5 * (lo + hi))
+    Some(x)
 }
 
 /// Value, first and second derivative with respect to the station s: `[phi, dphi/ds,
@@ -88,19 +101,151 @@ impl FreeFreeShape {
 
     /// Value and derivatives at station `s_m` (m aft of the nose).
     pub fn eval(&self, s_m: f64) -> ShapeDerivs {
+        self.derivs(self.phase(s_m / self.length_m))
+    }
+
+    /// The transcendental ingredients at x = s / L, each by its library function.
+    fn phase(&self, x: f64) -> Phase {
         let b = self.beta_l;
-        let x = s_m / self.length_m;
-        let e1 = 0.5 * self.a * (b * (x - 1.0)).exp();
-        let e2 = 0.5 * self.c * (-b * x).exp();
-        let (sx, cx) = (b * x).sin_cos();
+        let (sin, cos) = (b * x).sin_cos();
+        Phase {
+            sin,
+            cos,
+            grow: (b * (x - 1.0)).exp(),
+            decay: (-b * x).exp(),
+        }
+    }
+
+    /// Value and derivatives from the ingredients at the station.
+    fn derivs(&self, p: Phase) -> ShapeDerivs {
+        let b = self.beta_l;
+        let e1 = 0.5 * self.a * p.grow;
+        let e2 = 0.5 * self.c * p.decay;
         let hyp_even = e1 + e2; // cosh(bx) - sigma sinh(bx)
         let hyp_odd = e1 - e2; // sinh(bx) - sigma cosh(bx)
         let k = b / self.length_m;
         [
-            hyp_even + cx - self.sigma * sx,
-            k * (hyp_odd - sx - self.sigma * cx),
-            k * k * (hyp_even - cx + self.sigma * sx),
+            hyp_even + p.cos - self.sigma * p.sin,
+            k * (hyp_odd - p.sin - self.sigma * p.cos),
+            k * k * (hyp_even - p.cos + self.sigma * p.sin),
         ]
+    }
+}
+
+/// What every value and derivative of a shape is made of, at one x = s / L:
+/// sin(b x), cos(b x), e^{b (x - 1)} and e^{-b x} (the exponentials at most 1 on [0, 1]).
+#[derive(Debug, Clone, Copy)]
+struct Phase {
+    sin: f64,
+    cos: f64,
+    grow: f64,
+    decay: f64,
+}
+
+/// The factors that move a [`Phase`] from x to x + d, for u = b d: sin u, cos u, e^u, e^-u.
+#[derive(Debug, Clone, Copy)]
+struct Shift {
+    sin: f64,
+    cos: f64,
+    up: f64,
+    down: f64,
+}
+
+/// Largest |u| for [`Shift::series`]: its first omitted terms, u^10/10! and u^11/11!, are
+/// below 3e-20 (relative 5e-19), far under the round-off of the factors.
+const SERIES_MAX_ARG: f64 = 0.05;
+
+impl Shift {
+    /// By the library functions, for any u.
+    fn exact(u: f64) -> Shift {
+        let (sin, cos) = u.sin_cos();
+        Shift {
+            sin,
+            cos,
+            up: u.exp(),
+            down: (-u).exp(),
+        }
+    }
+
+    /// By the Taylor series of cos, cosh (to u^8) and sin, sinh (to u^9), which share their
+    /// terms up to sign, for |u| <= [`SERIES_MAX_ARG`].
+    fn series(u: f64) -> Shift {
+        let u2 = u * u;
+        let u4 = u2 * u2;
+        // Even terms: cosh u = p + q, cos u = p - q; odd terms: sinh u = r + t, sin u = r - t.
+        let p = 1.0 + u4 * (1.0 / 24.0 + u4 * (1.0 / 40_320.0));
+        let q = u2 * (0.5 + u4 * (1.0 / 720.0));
+        let r = u * (1.0 + u4 * (1.0 / 120.0 + u4 * (1.0 / 362_880.0)));
+        let t = u * u2 * (1.0 / 6.0 + u4 * (1.0 / 5_040.0));
+        let (cosh, sinh) = (p + q, r + t);
+        Shift {
+            sin: r - t,
+            cos: p - q,
+            up: cosh + sinh,
+            down: cosh - sinh,
+        }
+    }
+}
+
+impl Phase {
+    /// The phase at x + d from the phase at x and the shift by d (angle addition, product of
+    /// exponentials).
+    fn shifted(self, d: Shift) -> Phase {
+        Phase {
+            sin: self.sin * d.cos + self.cos * d.sin,
+            cos: self.cos * d.cos - self.sin * d.sin,
+            grow: self.grow * d.up,
+            decay: self.decay * d.down,
+        }
+    }
+}
+
+/// The phases of one shape at x = k / n (k = 0..=n) without n + 1 library evaluations: exact
+/// phases at every `block`-th point and the exact shifts by 0..block steps, combined by one
+/// [`Phase::shifted`] (about 2 sqrt(n) library evaluations, each phase within a few ulp of
+/// the direct one).
+struct PhaseTable {
+    intervals: usize,
+    block: usize,
+    anchors: Vec<Phase>,
+    steps: Vec<Shift>,
+}
+
+impl PhaseTable {
+    fn new(shape: &FreeFreeShape, intervals: usize) -> Self {
+        let n = intervals as f64;
+        let block = ((intervals + 1) as f64).sqrt().ceil().max(1.0) as usize;
+        let anchors = (0..=intervals)
+            .step_by(block)
+            .map(|k| shape.phase(k as f64 / n))
+            .collect();
+        let steps = (0..block)
+            .map(|j| Shift::exact(shape.beta_l * (j as f64 / n)))
+            .collect();
+        PhaseTable {
+            intervals,
+            block,
+            anchors,
+            steps,
+        }
+    }
+
+    /// The phase at x = k / n.
+    fn at(&self, k: usize) -> Phase {
+        self.anchors[k / self.block].shifted(self.steps[k % self.block])
+    }
+
+    /// The phase at any x: the nearest table point shifted by the series when that is close
+    /// enough (always on [0, 1] for the table of [`Basis::eval_at`]), else the direct phase.
+    fn near(&self, shape: &FreeFreeShape, x: f64) -> Phase {
+        let n = self.intervals as f64;
+        let k = (x * n).round().clamp(0.0, n);
+        let u = shape.beta_l * (x - k / n);
+        if u.abs() <= SERIES_MAX_ARG {
+            self.at(k as usize).shifted(Shift::series(u))
+        } else {
+            shape.phase(x)
+        }
     }
 }
 
@@ -131,19 +276,53 @@ impl Basis {
         RIGID_SHAPES + self.flexible.len()
     }
 
-    /// Writes value and derivatives of every basis function at `s_m` into `out`
-    /// (`out.len()` entries are filled, at most [`Basis::len`]).
-    pub fn eval_all(&self, s_m: f64, out: &mut [ShapeDerivs]) {
-        let rigid = [
-            [1.0, 0.0, 0.0],
-            [2.0 * s_m / self.length_m - 1.0, 2.0 / self.length_m, 0.0],
-        ];
-        let shapes = rigid
-            .into_iter()
-            .chain(self.flexible.iter().map(|f| f.eval(s_m)));
-        for (o, v) in out.iter_mut().zip(shapes) {
-            *o = v;
+    /// Value and derivatives of every basis function at each of `stations_m`, point-major
+    /// (`[k * count() + j]`). The flexible shapes go through a [`PhaseTable`] fine enough
+    /// that every station is within [`SERIES_MAX_ARG`] of a table point, so the cost is a few
+    /// dozen multiplications per value instead of four library calls; the values equal
+    /// [`FreeFreeShape::eval`] to a few ulp of the largest term.
+    pub fn eval_at(&self, stations_m: &[f64]) -> Vec<ShapeDerivs> {
+        // Table points at most SERIES_MAX_ARG / b_max apart in x: every x within half that.
+        let b_max = self.flexible.last().map_or(0.0, |f| f.beta_l);
+        let intervals = (0.5 * b_max / SERIES_MAX_ARG).ceil().max(1.0) as usize;
+        let inv_length = 1.0 / self.length_m;
+        self.tabulate(stations_m, intervals, |table, shape, _, s| {
+            table.near(shape, s * inv_length)
+        })
+    }
+
+    /// [`Basis::eval_at`] on the uniform grid s_k = L k / `intervals` (k = 0..=intervals),
+    /// where the table points are the stations (no series).
+    pub fn eval_grid(&self, intervals: usize) -> Vec<ShapeDerivs> {
+        let n = intervals as f64;
+        let stations: Vec<f64> = (0..=intervals)
+            .map(|k| self.length_m * k as f64 / n)
+            .collect();
+        self.tabulate(&stations, intervals, |table, _, k, _| table.at(k))
+    }
+
+    /// The rigid shapes at `stations_m` and the flexible ones from their ingredients `phase`
+    /// (given the shape's table of `intervals`, the shape, the station's index and station).
+    fn tabulate(
+        &self,
+        stations_m: &[f64],
+        intervals: usize,
+        phase: impl Fn(&PhaseTable, &FreeFreeShape, usize, f64) -> Phase,
+    ) -> Vec<ShapeDerivs> {
+        let nb = self.count();
+        let mut out = vec![[0.0; 3]; stations_m.len() * nb];
+        for (chunk, s) in out.chunks_exact_mut(nb).zip(stations_m) {
+            chunk[0] = [1.0, 0.0, 0.0];
+            chunk[1] = [2.0 * s / self.length_m - 1.0, 2.0 / self.length_m, 0.0];
         }
+        for (j, shape) in self.flexible.iter().enumerate() {
+            let table = PhaseTable::new(shape, intervals);
+            let per_point = out.chunks_exact_mut(nb).zip(stations_m).enumerate();
+            for (k, (chunk, s)) in per_point {
+                chunk[RIGID_SHAPES + j] = shape.derivs(phase(&table, shape, k, *s));
+            }
+        }
+        out
     }
 }
 
@@ -225,6 +404,58 @@ mod tests {
             let fd2 = (shape.eval(s + h)[1] - shape.eval(s - h)[1]) / (2.0 * h);
             assert!((d[1] - fd1).abs() < FD_TOL, "slope at {s}");
             assert!((d[2] - fd2).abs() < FD_TOL, "curvature at {s}");
+        }
+    }
+
+    /// The series shift equals the library functions at the largest argument it is used for
+    /// (and below), to round-off.
+    #[test]
+    fn analytic_series_shift_matches_library() {
+        const ROUND_OFF: f64 = 4.0 * f64::EPSILON;
+        for u in [-SERIES_MAX_ARG, -1e-3, 0.0, 1e-7, 0.02, SERIES_MAX_ARG] {
+            let (a, b) = (Shift::series(u), Shift::exact(u));
+            assert!(
+                (a.sin - b.sin).abs() <= ROUND_OFF * SERIES_MAX_ARG,
+                "sin {u}"
+            );
+            assert!((a.cos - b.cos).abs() <= ROUND_OFF, "cos {u}");
+            assert!((a.up - b.up).abs() <= ROUND_OFF, "exp {u}");
+            assert!((a.down - b.down).abs() <= ROUND_OFF, "exp -{u}");
+        }
+    }
+
+    /// The tabulated evaluation of the whole basis equals the direct one, shape by shape, at
+    /// the ends, on a uniform grid and at scattered stations, up to the largest basis the
+    /// configuration accepts (60 shapes): a few ulp of (1 + b) times the largest term of each
+    /// derivative (b^d / L^d times the O(1) amplitude), since the direct evaluation's own
+    /// argument b x is rounded to eps b.
+    #[test]
+    fn analytic_tabulated_basis_matches_direct_evaluation() {
+        const ULPS: f64 = 8.0 * f64::EPSILON;
+        let length = 30.48;
+        for n_flexible in [1, 12, 60] {
+            let basis = Basis::new(length, n_flexible);
+            let mut stations: Vec<f64> = (0..=400).map(|k| length * k as f64 / 400.0).collect();
+            stations.extend((0..97).map(|k| length * ((k as f64 * 0.618_034) % 1.0)));
+            let nb = basis.count();
+            let at = basis.eval_at(&stations);
+            let grid = basis.eval_grid(400);
+            for (k, s) in stations.iter().enumerate() {
+                for (j, shape) in basis.flexible.iter().enumerate() {
+                    let want = shape.eval(*s);
+                    let scale = shape.beta_l() / length;
+                    let tables = [Some(&at), (k <= 400).then_some(&grid)];
+                    for got in tables.into_iter().flatten() {
+                        for d in 0..3 {
+                            let tol = ULPS * (1.0 + shape.beta_l()) * scale.powi(d as i32);
+                            let err = (got[k * nb + RIGID_SHAPES + j][d] - want[d]).abs();
+                            assert!(err <= tol, "n={} s={s} d={d}: {err:e} > {tol:e}", j + 1);
+                        }
+                    }
+                }
+                assert_eq!(at[k * nb][0], 1.0);
+                assert_eq!(at[k * nb + 1][0], 2.0 * s / length - 1.0);
+            }
         }
     }
 }

@@ -76,22 +76,12 @@ impl Structure {
         );
         let basis = Basis::new(p.length_m, p.basis_functions);
         let nb = basis.count();
-        let eval_at = |stations: &[f64]| {
-            let mut out = vec![[0.0; 3]; stations.len() * nb];
-            for (chunk, s) in out.chunks_exact_mut(nb).zip(stations) {
-                basis.eval_all(*s, chunk);
-            }
-            out
-        };
-        let grid: Vec<f64> = (0..=p.grid_intervals)
-            .map(|k| p.length_m * k as f64 / p.grid_intervals as f64)
-            .collect();
-        let at_grid: Vec<ShapeDerivs> = eval_at(&grid);
+        let at_grid: Vec<ShapeDerivs> = basis.eval_grid(p.grid_intervals);
         let tables = BasisTables {
             n_basis: nb,
             length_m: p.length_m,
             weights_m: rule.weights_m.clone(),
-            at_nodes: eval_at(&rule.nodes_m),
+            at_nodes: basis.eval_at(&rule.nodes_m),
             grid_intervals: p.grid_intervals,
             at_grid,
         };

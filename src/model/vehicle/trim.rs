@@ -84,10 +84,12 @@ pub fn solve(
         }
         Ok(())
     };
-    // Broyden updates between differenced Jacobians: about 20 evaluations instead of 53.
+    // Broyden updates between forward-differenced Jacobians: 19 evaluations at the default
+    // configuration, against 31 with central differences and 53 with Newton's.
     let options = NewtonOptions {
         tolerance: TRIM_TOLERANCE,
         broyden: true,
+        forward_differences: true,
         ..NewtonOptions::default()
     };
     let mut first_error = None;
