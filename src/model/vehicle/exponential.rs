@@ -18,6 +18,13 @@
 //!   start, a changed input, a slow-model update, a changed step), two evaluations:
 //!   `a = x + h phi1 f(x)`, `x+ = a + h phi2 [f(a) - f(x) - L (a - x)]`.
 //!
+//! With `phi_k(hL) hL = phi_(k-1)(hL) - I / (k-1)!`, the products with L drop out of the
+//! steps: `h phi2 L dx = (phi1 - I) dx`, `h phi3 L dx = (phi2 - I/2) dx`, so ETD3 is
+//! `x+ = x + dx + ddx/2 + phi1 (h f(x) - dx) + phi2 (h df - ddx) + phi3 h ddf` (`dx`, `df` the
+//! combinations of x and f that form dN + ddN/2, `ddx`, `ddf` those of ddN): three
+//! matrix-vector products per step, one pass over the stored phi_k (column-major: sums of
+//! columns, which vectorize). L enters a step only through the phi_k.
+//!
 //! All are exact for linear f; ETD3 is of order 3, the others of order 2, for any L. L is the
 //! finite-difference Jacobian at the point where it was last refreshed: at the start, after the
 //! modes were re-solved, and when the flight condition has drifted (airspeed by 1 %, altitude
@@ -58,7 +65,7 @@ pub struct EtdState {
     pub x_ref: Vec<f64>,
     /// L must be recomputed before the next step (the modes were re-solved).
     pub stale: bool,
-    /// The previous point and the step from it (empty when there is none usable).
+    /// The previous point (empty when there is none usable) and the last step's length.
     pub x_prev: Vec<f64>,
     pub f_prev: Vec<f64>,
     pub h_prev: f64,
@@ -68,25 +75,27 @@ pub struct EtdState {
     pub f_prev2: Vec<f64>,
 }
 
-/// phi1(hL), phi2(hL) and phi3(hL) for one step size and one L (derived from the state, so not saved).
+/// phi1(hL), phi2(hL) and phi3(hL) for one step size and one L (derived from the state, so not
+/// saved), stored column-major: they are computed as the phi functions of (hL)^T, which are
+/// their transposes.
 #[derive(Debug, Clone, Default)]
 pub struct PhiCache {
     h: f64,
     l: Vec<f64>,
-    /// phi_1..phi_3 of hL (and its workspace).
+    /// phi_1..phi_3 of (hL)^T (and the workspace).
     phi: phi::PhiWork,
     /// Scratch vectors of one step.
     a: Vec<f64>,
     fa: Vec<f64>,
-    d: Vec<f64>,
-    d2: Vec<f64>,
-    dxc: Vec<f64>,
+    v1: Vec<f64>,
+    v2: Vec<f64>,
+    v3: Vec<f64>,
+    acc: Vec<f64>,
     xp: Vec<f64>,
     fp: Vec<f64>,
-    /// f at the refresh point.
-    f0: Vec<f64>,
-    /// h L.
-    hl: Vec<f64>,
+    fm: Vec<f64>,
+    /// (h L)^T.
+    hl_t: Vec<f64>,
 }
 
 impl EtdState {
@@ -95,13 +104,14 @@ impl EtdState {
         self.stale = true;
     }
 
-    /// Forgets the previous point (the next step starts with ETD2RK).
+    /// Forgets the previous point (the next step starts with ETD2RK). The last step length
+    /// stays: a next step equal to it up to round-off takes it exactly ([`Self::step_for`]),
+    /// so the cached phi functions stay valid.
     pub fn forget_history(&mut self) {
         self.x_prev.clear();
         self.f_prev.clear();
         self.x_prev2.clear();
         self.f_prev2.clear();
-        self.h_prev = 0.0;
     }
 
     /// The step to take for a requested step `h`: the previous step when `h` differs from it
@@ -160,10 +170,11 @@ impl EtdState {
         (v - v0).abs() > REFRESH_AIRSPEED_REL * v0.abs() || (h - h0).abs() > REFRESH_ALTITUDE_M
     }
 
-    /// Recomputes L at `x` by central differences of `f`.
+    /// Recomputes L at `x` (with `fx` = f(x)) by central differences of `f`.
     fn refresh(
         &mut self,
         x: &[f64],
+        fx: &[f64],
         f: &mut impl FnMut(&[f64], &mut [f64]) -> ModelResult<()>,
         cache: &mut PhiCache,
     ) -> ModelResult<()> {
@@ -172,9 +183,7 @@ impl EtdState {
         cache.xp.clear();
         cache.xp.extend_from_slice(x);
         cache.fp.resize(n, 0.0);
-        cache.d.resize(n, 0.0);
-        cache.f0.resize(n, 0.0);
-        f(x, &mut cache.f0)?;
+        cache.fm.resize(n, 0.0);
         for (j, &xj) in x.iter().enumerate() {
             let delta = JACOBIAN_REL_STEP * xj.abs().max(JACOBIAN_FLOOR);
             // Central differences; one-sided where a side leaves the model's domain (a full
@@ -182,13 +191,13 @@ impl EtdState {
             cache.xp[j] = xj + delta;
             let plus = f(&cache.xp, &mut cache.fp).is_ok();
             cache.xp[j] = xj - delta;
-            let minus = f(&cache.xp, &mut cache.d).is_ok();
+            let minus = f(&cache.xp, &mut cache.fm).is_ok();
             cache.xp[j] = xj;
-            for (i, f0) in cache.f0.iter().enumerate() {
+            for (i, f0) in fx.iter().enumerate() {
                 self.l[i * n + j] = match (plus, minus) {
-                    (true, true) => (cache.fp[i] - cache.d[i]) / (2.0 * delta),
+                    (true, true) => (cache.fp[i] - cache.fm[i]) / (2.0 * delta),
                     (true, false) => (cache.fp[i] - f0) / delta,
-                    (false, true) => (f0 - cache.d[i]) / delta,
+                    (false, true) => (f0 - cache.fm[i]) / delta,
                     (false, false) => 0.0,
                 };
             }
@@ -201,15 +210,27 @@ impl EtdState {
 }
 
 impl PhiCache {
-    /// phi1(hL), phi2(hL), phi3(hL) ([`phi::phi_functions_into`]).
+    /// phi1(hL), phi2(hL), phi3(hL), column-major ([`phi::phi_functions_into`] of (hL)^T).
     fn ensure(&mut self, h: f64, l: &[f64], n: usize) -> ModelResult<()> {
-        if self.h == h && self.l == l && self.phi.p1.len() == n * n {
+        // bitwise equality, without early exit (vectorizes; 225 entries each step)
+        let same_l = self.l.len() == l.len()
+            && self
+                .l
+                .iter()
+                .zip(l)
+                .fold(0, |d, (a, b)| d | (a.to_bits() ^ b.to_bits()))
+                == 0;
+        if self.h == h && same_l && self.phi.p1.len() == n * n {
             return Ok(());
         }
-        self.hl.clear();
-        self.hl.extend(l.iter().map(|v| h * v));
+        self.hl_t.resize(n * n, 0.0);
+        for (j, row) in l.chunks_exact(n).enumerate() {
+            for (i, v) in row.iter().enumerate() {
+                self.hl_t[i * n + j] = h * v;
+            }
+        }
         let w = &mut self.phi;
-        let finite = phi::phi_functions_into(&self.hl, n, w)
+        let finite = phi::phi_functions_into(&self.hl_t, n, w)
             && [&w.p1, &w.p2, &w.p3]
                 .iter()
                 .all(|p| p.iter().all(|v| v.is_finite()));
@@ -226,38 +247,21 @@ impl PhiCache {
     }
 }
 
-/// out = a + h sum_k (P_k u_k), each P_k row-major n x n.
-fn combine(out: &mut [f64], a: &[f64], h: f64, terms: &[(&[f64], &[f64])]) {
-    let n = a.len();
-    for i in 0..n {
-        let s: f64 = terms
-            .iter()
-            .map(|(p, u)| {
-                let row = &p[i * n..(i + 1) * n];
-                row.iter().zip(*u).map(|(r, v)| r * v).sum::<f64>()
-            })
-            .sum();
-        out[i] = a[i] + h * s;
-    }
-}
-
-/// d = sum_k c_k (f_k - L x_k): a combination of values of the nonlinear rest N = f - L x
-/// (the coefficients sum to zero, so the reference point of L drops out), as
-/// `sum c_k f_k - L sum c_k x_k` (one product with L; `dx` is scratch).
-fn nonlinear_combination(
-    d: &mut [f64],
-    dx: &mut [f64],
-    l: &[f64],
-    points: &[(f64, &[f64], &[f64])],
-) {
-    let n = d.len();
-    for i in 0..n {
-        dx[i] = points.iter().map(|(c, x, _)| c * x[i]).sum();
-        d[i] = points.iter().map(|(c, _, f)| c * f[i]).sum();
-    }
-    for (i, di) in d.iter_mut().enumerate() {
-        let row = &l[i * n..(i + 1) * n];
-        *di -= row.iter().zip(&*dx).map(|(r, v)| r * v).sum::<f64>();
+/// out = sum_k P_k v_k, each P_k column-major n x n: one pass over the columns j, adding
+/// sum_k P_k[:, j] v_k[j] to `out` (contiguous columns: the inner loop vectorizes).
+fn sum_products<const K: usize>(out: &mut [f64], p: [&[f64]; K], v: [&[f64]; K]) {
+    let n = out.len();
+    out.fill(0.0);
+    for j in 0..n {
+        let cols: [&[f64]; K] = std::array::from_fn(|k| &p[k][j * n..(j + 1) * n]);
+        let w: [f64; K] = std::array::from_fn(|k| v[k][j]);
+        for (i, o) in out.iter_mut().enumerate() {
+            let mut s = *o;
+            for k in 0..K {
+                s += cols[k][i] * w[k];
+            }
+            *o = s;
+        }
     }
 }
 
@@ -275,7 +279,7 @@ pub fn step(
 ) -> ModelResult<()> {
     let n = x.len();
     if st.needs_refresh(x) {
-        st.refresh(x, f, cache)?;
+        st.refresh(x, fx, f, cache)?;
     }
     cache.ensure(h, &st.l, n)?;
     let PhiCache {
@@ -288,43 +292,64 @@ pub fn step(
             },
         a,
         fa,
-        d,
-        d2,
-        dxc,
+        v1,
+        v2,
+        v3,
+        acc,
         ..
     } = cache;
-    a.resize(n, 0.0);
-    fa.resize(n, 0.0);
-    d.resize(n, 0.0);
-    d2.resize(n, 0.0);
-    dxc.resize(n, 0.0);
+    for v in [&mut *a, &mut *fa, &mut *v1, &mut *v2, &mut *v3, &mut *acc] {
+        v.resize(n, 0.0);
+    }
     let (x1, f1, x2, f2) = (&st.x_prev, &st.f_prev, &st.x_prev2, &st.f_prev2);
     match st.usable_history(h, n) {
         2 => {
-            // d = grad N + grad^2 N / 2, d2 = grad^2 N (backward differences at x)
-            nonlinear_combination(
-                d,
-                dxc,
-                &st.l,
-                &[(1.5, x, fx), (-2.0, x1, f1), (0.5, x2, f2)],
-            );
-            nonlinear_combination(
-                d2,
-                dxc,
-                &st.l,
-                &[(1.0, x, fx), (-2.0, x1, f1), (1.0, x2, f2)],
-            );
-            combine(x_new, x, h, &[(phi1, fx), (phi2, d), (phi3, d2)]);
+            // dx, df: the combination of dN + ddN/2 (backward differences at x); ddx, ddf: ddN
+            for i in 0..n {
+                let dx = 1.5 * x[i] - 2.0 * x1[i] + 0.5 * x2[i];
+                let ddx = x[i] - 2.0 * x1[i] + x2[i];
+                let df = 1.5 * fx[i] - 2.0 * f1[i] + 0.5 * f2[i];
+                let ddf = fx[i] - 2.0 * f1[i] + f2[i];
+                v1[i] = h * fx[i] - dx;
+                v2[i] = h * df - ddx;
+                v3[i] = h * ddf;
+                a[i] = dx + 0.5 * ddx;
+            }
+            sum_products(acc, [phi1, phi2, phi3], [v1, v2, v3]);
+            for i in 0..n {
+                x_new[i] = x[i] + (a[i] + acc[i]);
+            }
         }
         1 => {
-            nonlinear_combination(d, dxc, &st.l, &[(1.0, x, fx), (-1.0, x1, f1)]);
-            combine(x_new, x, h, &[(phi1, fx), (phi2, d)]);
+            for i in 0..n {
+                let dx = x[i] - x1[i];
+                v1[i] = h * fx[i] - dx;
+                v2[i] = h * (fx[i] - f1[i]);
+                a[i] = dx;
+            }
+            sum_products(acc, [phi1, phi2], [v1, v2]);
+            for i in 0..n {
+                x_new[i] = x[i] + (a[i] + acc[i]);
+            }
         }
         _ => {
-            combine(a, x, h, &[(phi1, fx)]);
+            // a = x + u, u = h phi1 f(x); x+ = a + (I - phi1) u + h phi2 (f(a) - f(x))
+            for (v, fxi) in v1.iter_mut().zip(fx) {
+                *v = h * fxi;
+            }
+            sum_products(v3, [phi1], [v1]);
+            for i in 0..n {
+                a[i] = x[i] + v3[i];
+            }
             f(a, fa)?;
-            nonlinear_combination(d, dxc, &st.l, &[(1.0, a, fa), (-1.0, x, fx)]);
-            combine(x_new, a, h, &[(phi2, d)]);
+            for i in 0..n {
+                v1[i] = -v3[i];
+                v2[i] = h * (fa[i] - fx[i]);
+            }
+            sum_products(acc, [phi1, phi2], [v1, v2]);
+            for i in 0..n {
+                x_new[i] = a[i] + (v3[i] + acc[i]);
+            }
         }
     }
     st.push_history(x, fx, h);

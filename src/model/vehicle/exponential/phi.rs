@@ -8,12 +8,25 @@
 //! Everything is n x n: four matrix products per doubling, against the exponential of a
 //! 4n x 4n block matrix (Higham, Functions of Matrices, 2008, sec. 10.7.4) that costs about 60
 //! times more at n = 15.
+//!
+//! A is balanced first (Parlett and Reinsch, Numer. Math. 13, 1969): B = D^-1 A D with D
+//! diagonal in powers of 2, so B is exact and phi_k(A) = D phi_k(B) D^-1 is exact too. The
+//! vehicle's Jacobian mixes units (a modal block [[0, 1], [-omega^2, -2 zeta omega]] has
+//! 1-norm about omega^2, its balanced form about omega): at a 0.01 s step this takes the
+//! scaled 1-norm from 85 (8 doublings) to about 1 (1 doubling); fewer doublings also carry
+//! less round-off.
 
 /// Largest 1-norm of the scaled matrix.
 const SCALED_NORM: f64 = 0.5;
-/// Degree of the Taylor polynomial of phi_3 at the scaled matrix: the first neglected term is
-/// below 0.5^15 / 18! = 4.8e-21 relative to the leading 1/3! (so below round-off).
-const TAYLOR_DEGREE: usize = 14;
+/// Degree m of the Taylor polynomial of phi_3 at the scaled matrix X (||X||_1 = theta <= 1/2).
+/// The neglected tail sum_{j>m} X^j / (j + 3)! has norm at most
+/// theta^(m+1) / (m + 4)! / (1 - theta / (m + 5)) = 5.9e-18 for m = 12, while
+/// ||phi_3(X)|| >= 1/6 - sum_{j>=1} theta^j / (j + 3)! = 0.144: relative 4.1e-17, below the
+/// unit round-off 1.1e-16 (m = 11 would leave 1.3e-15). phi_2, phi_1 and e^X follow by
+/// `phi_(k-1) = I / (k-1)! + X phi_k`, which multiplies the tail by X (norm <= 1/2) each time.
+const TAYLOR_DEGREE: usize = 12;
+/// Sweeps of the balancing before it stops (it converges in a few; this bounds the work).
+const BALANCE_SWEEPS: usize = 20;
 
 /// The results and scratch of [`phi_functions_into`]: n x n matrices, row-major. Kept between
 /// calls so that a refresh inside a step allocates nothing once the buffers have grown.
@@ -27,14 +40,61 @@ pub struct PhiWork {
     x: Vec<f64>,
     t: Vec<f64>,
     u: Vec<f64>,
+    /// The diagonal of the balancing D.
+    d: Vec<f64>,
 }
 
-/// `out = a b` (n x n, row-major).
+/// `out = a b` (n x n, row-major), row i of `out` as the sum of the rows of `b` weighted by
+/// row i of `a` (contiguous rows: the inner loop vectorizes; each entry is summed over k in
+/// order, as the dot product of row and column would be).
 fn mul(a: &[f64], b: &[f64], n: usize, out: &mut [f64]) {
-    for i in 0..n {
-        let row = &a[i * n..(i + 1) * n];
-        for j in 0..n {
-            out[i * n + j] = row.iter().enumerate().map(|(k, v)| v * b[k * n + j]).sum();
+    for (row_out, row_a) in out.chunks_exact_mut(n).zip(a.chunks_exact(n)) {
+        row_out.fill(0.0);
+        for (&aik, row_b) in row_a.iter().zip(b.chunks_exact(n)) {
+            for (o, &bkj) in row_out.iter_mut().zip(row_b) {
+                *o += aik * bkj;
+            }
+        }
+    }
+}
+
+/// Balances `m` in place (n x n, row-major): m <- D^-1 m D with D = diag(`d`) in powers of 2,
+/// chosen so that each row and column (off the diagonal) have about the same 1-norm (the
+/// radix-2 iteration of Parlett and Reinsch, as in EISPACK's balanc, without permutations).
+fn balance(m: &mut [f64], n: usize, d: &mut [f64]) {
+    d.fill(1.0);
+    for _ in 0..BALANCE_SWEEPS {
+        let mut changed = false;
+        for i in 0..n {
+            let (mut c, mut r) = (0.0, 0.0);
+            for j in (0..n).filter(|&j| j != i) {
+                c += m[j * n + i].abs();
+                r += m[i * n + j].abs();
+            }
+            if c == 0.0 || r == 0.0 {
+                continue;
+            }
+            let total = c + r;
+            let mut f = 1.0;
+            while c < r / 2.0 {
+                f *= 2.0;
+                c *= 4.0;
+            }
+            while c >= r * 2.0 {
+                f /= 2.0;
+                c /= 4.0;
+            }
+            if (c + r) / f < 0.95 * total {
+                changed = true;
+                d[i] *= f;
+                for j in 0..n {
+                    m[i * n + j] /= f;
+                    m[j * n + i] *= f;
+                }
+            }
+        }
+        if !changed {
+            break;
         }
     }
 }
@@ -55,8 +115,14 @@ pub fn phi_functions_into(a: &[f64], n: usize, w: &mut PhiWork) -> bool {
     ] {
         v.resize(nn, 0.0);
     }
+    w.d.resize(n, 1.0);
+    if !a.iter().all(|v| v.is_finite()) {
+        return false;
+    }
+    w.x.copy_from_slice(a);
+    balance(&mut w.x, n, &mut w.d);
     let norm = (0..n)
-        .map(|j| (0..n).map(|i| a[i * n + j].abs()).sum::<f64>())
+        .map(|j| (0..n).map(|i| w.x[i * n + j].abs()).sum::<f64>())
         .fold(0.0, f64::max);
     if !norm.is_finite() {
         return false;
@@ -67,8 +133,8 @@ pub fn phi_functions_into(a: &[f64], n: usize, w: &mut PhiWork) -> bool {
         0
     };
     let scale = 0.5f64.powi(s);
-    for (x, v) in w.x.iter_mut().zip(a) {
-        *x = v * scale;
+    for x in w.x.iter_mut() {
+        *x *= scale;
     }
     // Horner for phi_3, then phi_k = I / k! + X phi_{k+1} down to phi_0 = e^X.
     let inv_fact = |k: usize| 1.0 / (1..=k).map(|i| i as f64).product::<f64>();
@@ -107,6 +173,14 @@ pub fn phi_functions_into(a: &[f64], n: usize, w: &mut PhiWork) -> bool {
         // e <- e e
         mul(&w.e, &w.e, n, &mut w.u);
         std::mem::swap(&mut w.e, &mut w.u);
+    }
+    // phi_k(A) = D phi_k(B) D^-1 (powers of 2: exact)
+    for p in [&mut w.e, &mut w.p1, &mut w.p2, &mut w.p3] {
+        for (row, di) in p.chunks_exact_mut(n).zip(&w.d) {
+            for (v, dj) in row.iter_mut().zip(&w.d) {
+                *v *= di / dj;
+            }
+        }
     }
     true
 }
