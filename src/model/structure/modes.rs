@@ -425,16 +425,24 @@ impl Modes {
 
     /// Index of `s_m` among the tabulated stations (exact match), if it is one. `hint` is where
     /// the previous look-up ended: readers go aft, so the station is usually there or within
-    /// the next three (a panel's mid-station and its two Gauss points interleave); the hint
-    /// is moved to the match.
+    /// the next five (a panel's mid-station and its two Gauss points interleave, with the lip
+    /// and the hinges among them); the hint is moved to the match.
     #[inline]
     fn station(&self, s_m: f64, hint: &Cell<usize>) -> Option<usize> {
         let h = hint.get();
-        let near = self.stations_m.get(h..).unwrap_or(&[]);
-        let found = match near.iter().take(4).position(|&s| s == s_m) {
-            Some(d) => Some(h + d),
-            None => self.stations_m.binary_search_by(|s| s.total_cmp(&s_m)).ok(),
-        };
+        for (k, s) in self.stations_m.iter().enumerate().skip(h).take(6) {
+            if *s == s_m {
+                hint.set(k);
+                return Some(k);
+            }
+        }
+        self.station_search(s_m, hint)
+    }
+
+    /// [`Modes::station`] away from the hint.
+    #[cold]
+    fn station_search(&self, s_m: f64, hint: &Cell<usize>) -> Option<usize> {
+        let found = self.stations_m.binary_search_by(|s| s.total_cmp(&s_m)).ok();
         if let Some(k) = found {
             hint.set(k);
         }
@@ -520,8 +528,25 @@ impl Modes {
         out.iter_mut().for_each(|o| *o = 0.0);
         let hint = Cell::new(0);
         for &(centre, len, f) in panels {
-            for s in gauss_stations(centre, len) {
-                self.accumulate(s, 0.5 * len * f, out, &hint);
+            let w = 0.5 * len * f;
+            let [g1, g2] = gauss_stations(centre, len);
+            // the two Gauss points of a panel are tabulated two apart (its mid-station between)
+            match self.station(g1, &hint) {
+                Some(k) if self.stations_m.get(k + 2) == Some(&g2) => {
+                    for ((o, t1), t2) in out
+                        .iter_mut()
+                        .zip(self.tabulated(k))
+                        .zip(self.tabulated(k + 2))
+                    {
+                        *o += w * t1[0];
+                        *o += w * t2[0];
+                    }
+                    hint.set(k + 2);
+                }
+                _ => {
+                    self.accumulate(g1, w, out, &hint);
+                    self.accumulate(g2, w, out, &hint);
+                }
             }
         }
         for &(s, force) in points {
