@@ -55,7 +55,6 @@ use crate::model::constants::R_AIR;
 use crate::model::deformation::BeamDeformation;
 use crate::model::error::{require_finite, ModelError, ModelResult};
 use crate::model::flow::{FlowState, ForebodyFlow};
-use crate::model::gas::oblique_shock;
 use accumulators::{Means, Sums};
 use control_surface::FaceMeans;
 pub use control_surface::{ElevatorRegime, Stream};
@@ -414,10 +413,11 @@ impl Aero {
             let beam = beam_at(deformation, sm)?;
             let sigma = g.tau_lower_rad + beam.slope;
             let theta = sigma + alpha_rad;
-            if i == 0 && theta > 0.0 {
-                shock = oblique_shock::weak(freestream.mach, theta, self.options.gamma)?.beta_rad;
-            }
             m.turn_to(theta)?;
+            if i == 0 && theta > 0.0 {
+                let p2_p1 = m.state.p_pa / freestream.p_pa;
+                shock = shock_angle_of_jump(freestream.mach, p2_p1, self.options.gamma);
+            }
             if let Some(r) = record.as_deref_mut() {
                 r.panels.push((theta, m.state));
             }
@@ -712,6 +712,15 @@ impl Aero {
     }
 }
 
+/// The angle (rad) to the upstream flow of the oblique shock that raises the pressure of a
+/// stream at Mach `m1` by `p2_p1` (>= 1), the jump the march has just computed, instead of
+/// solving the shock a second time: from `p2/p1 = 1 + 2 gamma (M1^2 sin^2 beta - 1) /
+/// (gamma + 1)` (NACA 1135 eq. 128).
+fn shock_angle_of_jump(m1: f64, p2_p1: f64, gamma: f64) -> f64 {
+    let mn2 = 1.0 + (p2_p1 - 1.0) * (gamma + 1.0) / (2.0 * gamma);
+    (mn2.sqrt() / m1).min(1.0).asin()
+}
+
 fn push_edge(out: &mut AeroOutputs, p: &Panel, st: &FlowState, p_total: f64) {
     out.edges.push(SurfaceEdge {
         upper: p.upper,
@@ -752,6 +761,22 @@ mod tests {
     use crate::model::atmosphere::us76;
     use crate::model::config::{parse, DEFAULT_VEHICLE_JSON};
     use crate::model::deformation::Rigid;
+    use crate::model::gas::oblique_shock;
+
+    /// The shock angle recovered from the pressure jump is the oblique-shock solver's (NACA 1135
+    /// eqs. 128 and 139 are the same relation), to round-off, from a 0.1 deg to a 20 deg
+    /// deflection at Mach 3 to 10.
+    #[test]
+    fn analytic_shock_angle_of_jump_is_the_solvers() {
+        const ROUND_OFF: f64 = 1e-12;
+        for m1 in [3.0, 6.0, 8.0, 10.0] {
+            for deg in [0.1, 2.0, 7.4, 20.0] {
+                let s = oblique_shock::weak(m1, f64::to_radians(deg), 1.4).unwrap();
+                let beta = shock_angle_of_jump(m1, s.p2_p1, 1.4);
+                assert!((beta - s.beta_rad).abs() < ROUND_OFF, "M {m1}, {deg} deg");
+            }
+        }
+    }
 
     /// Lift, drag and moment of `aero` at `alpha_rad` with the forebody march in `out` as the
     /// caller left it (the forebody flow itself computed fresh).
