@@ -97,14 +97,17 @@ pub fn reference_temperature(t_e_k: f64, m_e: f64, t_wall_k: f64) -> f64 {
 }
 
 /// Eckert reference state of the edge `edge` over a wall at `t_wall_k`: (T* (K), rho* (kg/m^3),
-/// mu* (Pa s), |u_e| (m/s)), the inputs checked.
+/// mu* (Pa s), |u_e| (m/s)), the inputs checked (one test on the happy path, the message built
+/// only for bad input).
+#[inline]
 fn reference_state(
     edge: &FlowState,
     run_length_m: f64,
     t_wall_k: f64,
     props: &BoundaryLayerProps,
 ) -> ModelResult<(f64, f64, f64, f64)> {
-    let all_finite = [
+    // 0 v is 0 for finite v and NaN otherwise, so the sum is 0 exactly when all are finite
+    let finite = [
         edge.p_pa,
         edge.t_k,
         edge.mach,
@@ -113,25 +116,11 @@ fn reference_state(
         t_wall_k,
     ]
     .iter()
-    .all(|v| v.is_finite());
-    if !all_finite {
-        for (v, what) in [
-            (edge.p_pa, "edge pressure"),
-            (edge.t_k, "edge temperature"),
-            (edge.mach, "edge Mach"),
-            (edge.v_m_s, "edge velocity"),
-            (run_length_m, "boundary-layer running length"),
-            (t_wall_k, "wall temperature"),
-        ] {
-            require_finite(v, what)?;
-        }
-    }
-    if !(edge.p_pa > 0.0 && edge.t_k > 0.0 && t_wall_k > 0.0 && run_length_m > 0.0) {
-        return Err(ModelError::InvalidInput(format!(
-            "boundary layer needs positive edge p ({}) and T ({}), wall T ({t_wall_k}) and \
-             running length ({run_length_m})",
-            edge.p_pa, edge.t_k
-        )));
+    .fold(0.0, |acc, &v| acc + 0.0 * v)
+        == 0.0;
+    let positive = (edge.p_pa > 0.0) & (edge.t_k > 0.0) & (t_wall_k > 0.0) & (run_length_m > 0.0);
+    if !(finite & positive) {
+        return Err(reference_state_error(edge, run_length_m, t_wall_k));
     }
     let t_ref = reference_temperature(edge.t_k, edge.mach, t_wall_k);
     if t_ref <= 0.0 {
@@ -145,6 +134,29 @@ fn reference_state(
         rho_ref,
         viscosity_sutherland_seed(t_ref),
         edge.v_m_s.abs(),
+    ))
+}
+
+/// Why [`reference_state`] rejected its inputs: the first non-finite one by name, else the
+/// non-positive ones.
+#[cold]
+fn reference_state_error(edge: &FlowState, run_length_m: f64, t_wall_k: f64) -> ModelError {
+    for (v, what) in [
+        (edge.p_pa, "edge pressure"),
+        (edge.t_k, "edge temperature"),
+        (edge.mach, "edge Mach"),
+        (edge.v_m_s, "edge velocity"),
+        (run_length_m, "boundary-layer running length"),
+        (t_wall_k, "wall temperature"),
+    ] {
+        if let Err(e) = require_finite(v, what) {
+            return e;
+        }
+    }
+    ModelError::InvalidInput(format!(
+        "boundary layer needs positive edge p ({}) and T ({}), wall T ({t_wall_k}) and \
+         running length ({run_length_m})",
+        edge.p_pa, edge.t_k
     ))
 }
 
@@ -267,6 +279,20 @@ mod tests {
         assert!(turbulent_flat_plate(&edge, 0.0, 1000.0, &AIR).is_err());
         assert!(turbulent_flat_plate(&edge, 1.0, -1.0, &AIR).is_err());
         assert!(turbulent_flat_plate(&edge, f64::NAN, 1000.0, &AIR).is_err());
+        // the message names the first bad input
+        let message = |e: ModelResult<BoundaryLayerPoint>| e.unwrap_err().to_string();
+        let bad_edge = FlowState {
+            mach: f64::INFINITY,
+            ..edge
+        };
+        assert!(
+            message(turbulent_flat_plate(&bad_edge, f64::NAN, 1000.0, &AIR))
+                .contains("edge Mach is not finite")
+        );
+        assert!(message(turbulent_flat_plate(&edge, f64::NAN, 1000.0, &AIR))
+            .contains("boundary-layer running length is not finite"));
+        assert!(message(turbulent_flat_plate(&edge, 1.0, -1.0, &AIR)).contains("wall T (-1)"));
+        assert!(wall_shear_times_run_fifth(&edge, f64::NAN, &AIR).is_err());
     }
 
     /// The fifth root equals `powf(-0.2)` to 2 ulps over 60 decades (10^7 points through all

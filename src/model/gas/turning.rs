@@ -10,8 +10,10 @@
 //! * Expansion: a simple wave obeys the autonomous equations (theta positive for compression)
 //!   `d beta / d theta = -(gamma + (g-1)/2 beta^2 + (g+1)/2 / beta^2)` (from
 //!   `d nu / d M`, NACA 1135 eq. 171) and `d ln p / d theta = gamma M^2 / beta`. Their Taylor
-//!   coefficients to order [`ORDER`] are generated from `beta1` by power-series arithmetic
-//!   (recurrences below); `T2/T1 = X1 / X2` with `X = 1 + (g-1)/2 M^2` is exact given `beta2`.
+//!   coefficients to an order N of 2 to [`ORDER`] (the lowest whose error bound, below, meets
+//!   [`SERIES_TOL`] at the turn's `eps`: [`series_order`]) are generated from `beta1` by
+//!   power-series arithmetic (recurrences below); `T2/T1 = X1 / X2` with
+//!   `X = 1 + (g-1)/2 M^2` is exact given `beta2`.
 //! * Compression: the shock relations depend on the shock only through
 //!   `w = M1^2 sin^2(beta_s) - 1`, and the theta-beta-M relation (NACA 1135 eq. 139) becomes
 //!   `tan(theta) = G(w) = 2 w sqrt((beta^2 - w) / (1 + w)) / ((g+1) M1^2 - 2 w)`. `w` is solved
@@ -20,21 +22,23 @@
 //!   temperature): no cubic, no trigonometry but one `tan`, and full precision down to
 //!   `theta = 1e-12` (where the cubic's double root needs polishing).
 //!
-//! **Error bound of the expansion series** (`ORDER` = N = 6). Because the equations are
+//! **Error bound of the expansion series** (order N). Because the equations are
 //! autonomous, the (N+1)-th derivative of `p(theta)/p1` at an intermediate turn `xi` is
 //! `(N+1)! (p(xi)/p1) c_(N+1)(beta(xi))`, with `c_k(b)` the k-th series coefficient started from
-//! `b`; the same holds for `beta(theta)`. With the constants below (bounds of
-//! `|c_7| / f^7`, `|beta_7| / (beta f^7)`, `|d ln f / d theta| / f` and `|d ln beta / d theta| / f`
+//! `b`; the same holds for `beta(theta)`. With the constants below (bounds `C_N` of
+//! `|c_(N+1)| / f^(N+1)` and `|beta_(N+1)| / (beta f^(N+1))`, [`SERIES_C`], and of
+//! `|d ln f / d theta| / f` and `|d ln beta / d theta| / f`
 //! over `M >= 0.95 * 3` and the gamma band; each ratio tends to a finite limit as `M -> infinity`,
 //! and the test `analytic_series_constants_bound_the_coefficients` scans them), Lagrange's
 //! remainder gives for the relative errors of `p2/p1` and of `beta2`
 //!
-//! `err <= SERIES_C exp((2 gamma + KAPPA_BETA) e) e^7`, with `e = eps / (1 - KAPPA_F eps)`,
+//! `err <= C_N exp((2 gamma + KAPPA_BETA) e) e^(N+1)`, with `e = eps / (1 - KAPPA_F eps)`,
 //!
 //! since along the turn `f` grows at most like `f1 / (1 - KAPPA_F f1 xi)`, `p` and `beta` change
-//! by at most the exponential factor, and `gamma M^2 / beta <= gamma f`. At
-//! `eps = SERIES_MAX_EPS` this is below [`SERIES_TOL`] (1e-13); the test
-//! `analytic_expansion_series_within_bound` checks the bound against the exact solver.
+//! by at most the exponential factor, and `gamma M^2 / beta <= gamma f`. Up to the largest
+//! `eps` of each order in [`SERIES_ORDER_EPS`] (order 6 up to `SERIES_MAX_EPS`) this is below
+//! [`SERIES_TOL`] (1e-13); the test `analytic_expansion_series_within_bound` checks the bound
+//! against the exact solver.
 
 use crate::model::error::ModelResult;
 use crate::model::gas::isentropic::{pressure_ratio_between, temperature_ratio_between};
@@ -52,36 +56,66 @@ pub struct Turned {
     pub m2: f64,
 }
 
-/// Order of the expansion series.
+/// Highest order of the expansion series (the order used up to `SERIES_MAX_EPS`).
 pub const ORDER: usize = 6;
+/// Lower orders and the largest `eps` at which each meets [`SERIES_TOL`] (at gamma = 5/3, the
+/// worst of the band; the test `analytic_series_constants_bound_the_coefficients` checks them).
+pub const SERIES_ORDER_EPS: [(usize, f64); 4] = [(2, 5e-5), (3, 9e-4), (4, 6e-3), (5, 1.8e-2)];
 /// Largest `eps = |theta| M^4 / beta^3` for the small-turn forms (see the module doc).
 pub const SERIES_MAX_EPS: f64 = 0.035;
 /// Smallest upstream Mach number for the small-turn forms.
 pub const SERIES_MIN_MACH: f64 = 3.0;
 /// The band of gamma over which the bound's constants were established.
 pub const SERIES_GAMMA: (f64, f64) = (1.1, 5.0 / 3.0);
-/// Bound on `|c_7(b)| / f^7` and `|beta_7(b)| / (beta f^7)` (scanned sup 5.9e-4 and 4.7e-4).
-pub const SERIES_C: f64 = 1e-3;
+/// `C_N` by order N (index): bound on `|c_(N+1)(b)| / f^(N+1)` and
+/// `|beta_(N+1)(b)| / (beta f^(N+1))`; the scanned suprema of the larger of the two are 0.370,
+/// 6.17e-2, 8.23e-3, 1.37e-3 and 5.79e-4 for N = 2 to 6.
+pub const SERIES_C: [f64; ORDER + 1] = [f64::INFINITY, f64::INFINITY, 0.5, 0.1, 0.012, 2e-3, 1e-3];
 /// Bound on `|d ln f / d theta| / f` along a simple wave (scanned sup 0.335).
 pub const KAPPA_F: f64 = 0.35;
 /// Bound on `|d ln beta / d theta| / f` along a simple wave (scanned sup 0.458).
 pub const KAPPA_BETA: f64 = 0.5;
 /// What the bound guarantees at `SERIES_MAX_EPS` (relative, on p2/p1 and on beta2).
 pub const SERIES_TOL: f64 = 1e-13;
-/// Newton iterations allowed for the small shock (two or three from the third-order start).
+/// Newton iterations allowed for the small shock (one or two from the third-order start).
 const SHOCK_MAX_ITER: usize = 5;
-/// Relative Newton step of `w` at which the small shock has converged (quadratic convergence:
-/// the error left is of the order of the step squared, far below rounding).
-const SHOCK_STEP_TOL: f64 = 1e-11;
+/// Relative Newton step of `w` at which the small shock has converged. The step is Newton's on
+/// `ln G(w) - ln tan(theta)` with `1 - tan(theta)/G` for the logarithm; as `G ~ w` for small
+/// turns, the relative error left after a step `dw` is `(dw/w)^2` to leading order (1e-15 at
+/// this tolerance; the test `analytic_small_shock_equals_cubic` checks 1e-13 against the exact
+/// weak shock). From the third-order start (relative error ~ eps^3) turns up to eps ~ 1e-3 take
+/// one step, larger ones two.
+const SHOCK_STEP_TOL: f64 = 3e-8;
+/// Largest |theta| of the small-turn domain: `SERIES_MAX_EPS / f(M = 3)` (f = M^4/beta^3 grows
+/// with M above M = 2), 0.00978 rad.
+const SMALL_TURN_MAX_RAD: f64 = 0.009_78;
 
-/// The a-priori bound on the relative error of the expansion series at `eps` (see module doc);
-/// infinite where it does not apply (`KAPPA_F eps >= 1`).
-pub fn series_error_bound(eps: f64, gamma: f64) -> f64 {
+/// tan(theta) for |theta| <= [`SMALL_TURN_MAX_RAD`] by its Taylor series to theta^7
+/// (Abramowitz and Stegun 4.3.67): the first term left out, 62 theta^9 / 2835, is below 2e-18
+/// of tan(theta) there (rounding dominates).
+fn tan_small(theta: f64) -> f64 {
+    debug_assert!(theta.abs() <= SMALL_TURN_MAX_RAD);
+    let t2 = theta * theta;
+    theta * (1.0 + t2 * (1.0 / 3.0 + t2 * (2.0 / 15.0 + t2 * (17.0 / 315.0))))
+}
+
+/// The a-priori bound on the relative error of the expansion series of order `order` (2 to
+/// [`ORDER`]) at `eps` (see module doc); infinite where it does not apply (`KAPPA_F eps >= 1`).
+pub fn series_error_bound(eps: f64, gamma: f64, order: usize) -> f64 {
     if KAPPA_F * eps >= 1.0 {
         return f64::INFINITY;
     }
     let e = eps / (1.0 - KAPPA_F * eps);
-    SERIES_C * ((2.0 * gamma + KAPPA_BETA) * e).exp() * e.powi(ORDER as i32 + 1)
+    SERIES_C[order] * ((2.0 * gamma + KAPPA_BETA) * e).exp() * e.powi(order as i32 + 1)
+}
+
+/// The order of the expansion series at `eps`: the lowest of [`SERIES_ORDER_EPS`] that covers
+/// it, else [`ORDER`].
+pub fn series_order(eps: f64) -> usize {
+    SERIES_ORDER_EPS
+        .iter()
+        .find(|&&(_, largest)| eps <= largest)
+        .map_or(ORDER, |&(order, _)| order)
 }
 
 /// Turns the stream at Mach `m1` through `turn_rad` (positive: into the flow, a weak oblique
@@ -131,6 +165,8 @@ pub fn exact(m1: f64, turn_rad: f64, gamma: f64) -> ModelResult<Turned> {
 /// A turn inside the small-turn domain, with the upstream quantities both forms need.
 struct SmallTurn {
     theta: f64,
+    /// |theta| M1^4 / beta^3
+    eps: f64,
     gamma: f64,
     /// M1^2
     u: f64,
@@ -149,6 +185,7 @@ impl SmallTurn {
         let eps = theta.abs() * u * u / (beta * beta * beta);
         (eps <= SERIES_MAX_EPS).then_some(SmallTurn {
             theta,
+            eps,
             gamma,
             u,
             beta,
@@ -185,14 +222,22 @@ impl SmallTurn {
                 }
                 r[k] = -s * r[0];
             }
+            // squares: the symmetric halves of the Cauchy products, doubled, and the middle term
             let (mut b2, mut r2, mut pq) = (0.0, 0.0, 0.0);
             q[k] = gamma * (b[k] + r[k]);
             for i in 0..N {
-                if i <= k {
+                if 2 * i < k {
                     b2 += b[i] * b[k - i];
                     r2 += r[i] * r[k - i];
+                }
+                if i <= k {
                     pq += p[i] * q[k - i];
                 }
+            }
+            (b2, r2) = (2.0 * b2, 2.0 * r2);
+            if k % 2 == 0 {
+                b2 += b[k / 2] * b[k / 2];
+                r2 += r[k / 2] * r[k / 2];
             }
             let constant = if k == 0 { gamma } else { 0.0 };
             let step = 1.0 / (k + 1) as f64;
@@ -202,9 +247,26 @@ impl SmallTurn {
         (b, p)
     }
 
-    /// The expansion by the series of order [`ORDER`] (the error bound of the module doc).
+    /// The expansion by the series of order [`series_order`] (the error bound of the module
+    /// doc).
     fn expansion(&self) -> Turned {
-        let (b, p) = Self::simple_wave_series::<{ ORDER + 1 }>(self.beta, self.gamma);
+        self.expansion_order(series_order(self.eps))
+    }
+
+    /// The expansion by the series of order `order` (2 to [`ORDER`]; higher ones take ORDER).
+    fn expansion_order(&self, order: usize) -> Turned {
+        match order {
+            2 => self.expansion_of::<3>(),
+            3 => self.expansion_of::<4>(),
+            4 => self.expansion_of::<5>(),
+            5 => self.expansion_of::<6>(),
+            _ => self.expansion_of::<{ ORDER + 1 }>(),
+        }
+    }
+
+    /// The expansion by the series with N coefficients (order N - 1).
+    fn expansion_of<const N: usize>(&self) -> Turned {
+        let (b, p) = Self::simple_wave_series::<N>(self.beta, self.gamma);
         let horner = |c: &[f64]| c.iter().rev().fold(0.0, |acc, &ck| acc * self.theta + ck);
         let beta2 = horner(&b);
         Turned {
@@ -221,24 +283,27 @@ impl SmallTurn {
         let (g, u, b) = (self.gamma, self.u, self.beta);
         let (gp1, b2) = (g + 1.0, b * b);
         let th = self.theta;
-        let w1 = u * gp1 / (2.0 * b);
-        let w2 = u * gp1 * (gp1 * b2 * b2 + 2.0 * (g - 1.0) * b2 + gp1) / (8.0 * b2 * b2);
-        let w3 = u
-            * gp1
-            * (3.0 * gp1 * gp1 * b2.powi(4)
-                + (24.0 * g * g - 24.0 * g - 16.0) * b2.powi(3)
-                + (54.0 * g * g - 36.0 * g + 6.0) * b2 * b2
-                + (48.0 * g * g + 24.0 * g - 24.0) * b2
-                + 15.0 * gp1 * gp1)
-            / (192.0 * b2.powi(3) * b);
+        // The series coefficients of NACA 1135 eq. 139 reverted, over powers of 1/beta^2.
+        let ib = 1.0 / b;
+        let ib2 = ib * ib;
+        let w1 = 0.5 * u * gp1 * ib;
+        let w2 = 0.125 * u * gp1 * (gp1 + (2.0 * (g - 1.0) + gp1 * ib2) * ib2);
+        let w3 = u * gp1 * ib / 192.0
+            * (3.0 * gp1 * gp1 * b2
+                + (24.0 * g * g - 24.0 * g - 16.0)
+                + ((54.0 * g * g - 36.0 * g + 6.0)
+                    + ((48.0 * g * g + 24.0 * g - 24.0) + 15.0 * gp1 * gp1 * ib2) * ib2)
+                    * ib2);
         let mut w = th * (w1 + th * (w2 + th * w3));
-        let t = th.tan();
+        let t = tan_small(th);
         let mut converged = false;
         for _ in 0..SHOCK_MAX_ITER {
             let den = gp1 * u - 2.0 * w;
-            let gw = 2.0 * w * ((b2 - w) / (1.0 + w)).sqrt() / den;
-            // G'/G = 1/w - 1/(2 (beta^2 - w)) - 1/(2 (1 + w)) + 2/D
-            let dlog = 1.0 / w - 0.5 / (b2 - w) - 0.5 / (1.0 + w) + 2.0 / den;
+            let (a, c) = (b2 - w, 1.0 + w);
+            let gw = 2.0 * w * (a / c).sqrt() / den;
+            // G'/G = 1/w - 1/(2 (beta^2 - w)) - 1/(2 (1 + w)) + 2/D, the middle two terms
+            // summed: (beta^2 - w) + (1 + w) = M^2
+            let dlog = 1.0 / w - 0.5 * u / (a * c) + 2.0 / den;
             let dw = (1.0 - t / gw) / dlog;
             w -= dw;
             if dw.abs() <= SHOCK_STEP_TOL * w {
@@ -282,9 +347,9 @@ mod tests {
         u * u / (beta * beta * beta)
     }
 
-    /// The constants of the error bound bound what they claim to over the domain: the 7th
-    /// coefficients of p/p1 and of beta against f^7, and the growth rates of f and of beta along
-    /// a simple wave against f.
+    /// The constants of the error bound bound what they claim to over the domain: the
+    /// (N+1)-th coefficients of p/p1 and of beta against f^(N+1) for each order N, and the
+    /// growth rates of f and of beta along a simple wave against f.
     #[test]
     fn analytic_series_constants_bound_the_coefficients() {
         for &g in &GAMMAS {
@@ -292,9 +357,14 @@ mod tests {
                 let b = (m * m - 1.0_f64).sqrt();
                 let (bs, ps) = SmallTurn::simple_wave_series::<{ ORDER + 2 }>(b, g);
                 let f = f_of(b);
-                let f7 = f.powi(ORDER as i32 + 1);
-                assert!(ps[ORDER + 1].abs() <= SERIES_C * f7, "g {g} M {m}");
-                assert!(bs[ORDER + 1].abs() <= SERIES_C * b * f7, "g {g} M {m}");
+                for n in 2..=ORDER {
+                    let fn1 = f.powi(n as i32 + 1);
+                    assert!(ps[n + 1].abs() <= SERIES_C[n] * fn1, "g {g} M {m} N {n}");
+                    assert!(
+                        bs[n + 1].abs() <= SERIES_C[n] * b * fn1,
+                        "g {g} M {m} N {n}"
+                    );
+                }
                 // beta' and d ln f / d beta = (beta^2 - 3) / (beta (1 + beta^2))
                 let db = bs[1];
                 let dlnf = (b * b - 3.0) / (b * (1.0 + b * b));
@@ -302,8 +372,21 @@ mod tests {
                 assert!((db / b).abs() <= KAPPA_BETA * f, "g {g} M {m}");
             }
         }
-        // The bound meets its promise at the threshold.
-        assert!(series_error_bound(SERIES_MAX_EPS, SERIES_GAMMA.1) <= SERIES_TOL);
+        // The bound meets its promise at each order's threshold, and the orders rise with eps.
+        assert!(series_error_bound(SERIES_MAX_EPS, SERIES_GAMMA.1, ORDER) <= SERIES_TOL);
+        let mut last = (1, 0.0);
+        for &(n, largest) in &SERIES_ORDER_EPS {
+            assert!(
+                series_error_bound(largest, SERIES_GAMMA.1, n) <= SERIES_TOL,
+                "N {n}"
+            );
+            assert!(n > last.0 && largest > last.1 && largest < SERIES_MAX_EPS);
+            assert_eq!(
+                (series_order(largest), series_order(largest * 1.001)),
+                (n, n + 1)
+            );
+            last = (n, largest);
+        }
     }
 
     /// The series' first coefficients are the classical second-order (Busemann) theory:
@@ -335,17 +418,20 @@ mod tests {
             // grows past the bound; the coefficient scan above covers M to 1e4.
             for m in machs(400).filter(|&m| (SERIES_MIN_MACH..=50.0).contains(&m)) {
                 let b = (m * m - 1.0_f64).sqrt();
-                for &eps in &[1e-6, 1e-3, 0.01, SERIES_MAX_EPS, 0.1, 0.2, 0.5] {
+                let thresholds = SERIES_ORDER_EPS.iter().map(|&(_, largest)| largest);
+                let beyond = [1e-6, 1e-3, 0.01, SERIES_MAX_EPS, 0.1, 0.2, 0.5];
+                for eps in thresholds.chain(beyond) {
                     let theta = -eps / f_of(b);
                     let turn = SmallTurn {
                         theta,
+                        eps,
                         gamma: g,
                         u: m * m,
                         beta: b,
                     };
                     let s = turn.expansion();
                     let e = exact(m, theta, g).unwrap();
-                    let bound = series_error_bound(eps, g) + exact_rounding(g);
+                    let bound = series_error_bound(eps, g, series_order(eps)) + exact_rounding(g);
                     let dp = (s.p2_p1 / e.p2_p1 - 1.0).abs();
                     let b2 = (s.m2 * s.m2 - 1.0).sqrt();
                     let b2_exact = (e.m2 * e.m2 - 1.0).sqrt();
@@ -354,6 +440,57 @@ mod tests {
                     assert!(dbeta <= bound, "g {g} M {m} eps {eps}: beta {dbeta:e}");
                     // T2/T1 = X1/X2 follows beta2 to twice its relative error.
                     assert!((s.t2_t1 / e.t2_t1 - 1.0).abs() <= 2.0 * bound);
+                }
+            }
+        }
+    }
+
+    /// The small-turn domain lies inside the range of the tan series (its largest turn is at
+    /// M = 3), where the series equals `tan` to rounding (2 ulps).
+    #[test]
+    fn analytic_tan_series_covers_the_domain() {
+        let b3 = (SERIES_MIN_MACH * SERIES_MIN_MACH - 1.0_f64).sqrt();
+        let largest = SERIES_MAX_EPS / f_of(b3);
+        assert!(largest <= SMALL_TURN_MAX_RAD && largest > 0.999 * SMALL_TURN_MAX_RAD);
+        assert!(SmallTurn::new(SERIES_MIN_MACH, 1.001 * largest, 1.4).is_none());
+        for m in machs(500).filter(|&m| m >= SERIES_MIN_MACH) {
+            let b = (m * m - 1.0_f64).sqrt();
+            assert!(SERIES_MAX_EPS / f_of(b) <= SMALL_TURN_MAX_RAD, "M {m}");
+        }
+        for i in 0..=10_000 {
+            let th = SMALL_TURN_MAX_RAD * (i as f64 / 10_000.0).powi(3);
+            let (a, e) = (tan_small(th), th.tan());
+            assert!((a - e).abs() <= 2.0 * f64::EPSILON * e, "{th}: {a} {e}");
+            assert_eq!(tan_small(-th), -a);
+        }
+    }
+
+    /// Each lower order against the exact solution at and beyond its threshold (up to 100
+    /// times, where its errors are far above rounding and so test its constant).
+    #[test]
+    fn analytic_lower_orders_within_bound() {
+        for &g in &GAMMAS {
+            for m in machs(100).filter(|&m| (SERIES_MIN_MACH..=50.0).contains(&m)) {
+                let b = (m * m - 1.0_f64).sqrt();
+                for &(n, largest) in &SERIES_ORDER_EPS {
+                    for eps in [largest, 10.0 * largest, 100.0 * largest] {
+                        let theta = -eps / f_of(b);
+                        let turn = SmallTurn {
+                            theta,
+                            eps,
+                            gamma: g,
+                            u: m * m,
+                            beta: b,
+                        };
+                        let s = turn.expansion_order(n);
+                        let e = exact(m, theta, g).unwrap();
+                        let bound = series_error_bound(eps, g, n) + exact_rounding(g);
+                        let dp = (s.p2_p1 / e.p2_p1 - 1.0).abs();
+                        assert!(
+                            dp <= bound,
+                            "g {g} M {m} N {n} eps {eps}: {dp:e} > {bound:e}"
+                        );
+                    }
                 }
             }
         }
