@@ -44,15 +44,19 @@ pub const REFRESH_ALTITUDE_M: f64 = 500.0;
 /// communication times; the state moves by the derivative times this fraction of a step).
 pub const STEP_REL_TOL: f64 = 1e-12;
 /// Finite-difference perturbation of entry j of the Jacobian: this fraction of max(|x_j|,
-/// JACOBIAN_FLOOR) (central differences: truncation O(delta^2), round-off O(eps/delta)). The
-/// floor of 1 (in the state's SI unit) keeps the small states (alpha, the modal coordinates and
-/// rates, pitch rate, flight-path angle) at perturbations of 1e-6 rather than 1e-8: the method
-/// needs L only approximately (the remainder f - L x carries the rest), while round-off in L
-/// passes into the stiff modes' rates. With a floor of 1e-2 the last-bit differences of two
-/// platforms' libm made the linux64 and win64 runs differ by 3e-8 of eta_dot_3's range
-/// (scripts/test_wine.sh); the large states (speed, altitude, fuel) keep 1e-6 of their value,
-/// so a nearly full tank stays inside its capacity when perturbed.
-const JACOBIAN_REL_STEP: f64 = 1e-6;
+/// JACOBIAN_FLOOR). Forward differences from f(x), which the step has already: n evaluations
+/// instead of the 2n of central ones; truncation O(delta), round-off about 1.4 eps |f| / delta,
+/// twice that of central differences at the same delta, so delta is twice the 1e-6 those used:
+/// the same round-off, and a truncation of 1e-6 of the relative curvature, which the method
+/// does not need to be smaller (L need only be approximate: the remainder f - L x carries the
+/// rest and the scheme's order holds for any L). Round-off in L passes into the stiff modes'
+/// rates: with a floor of 1e-2 the last-bit differences of two platforms' libm made the linux64
+/// and win64 runs differ by 3e-8 of eta_dot_3's range (scripts/test_wine.sh), so the floor of
+/// 1 (in the state's SI unit) keeps the small states (alpha, the modal coordinates and rates,
+/// pitch rate, flight-path angle) at perturbations of 2e-6; the large states (speed, altitude,
+/// fuel) take 2e-6 of their value, and a state that cannot be perturbed upwards (a full tank)
+/// is perturbed downwards.
+const JACOBIAN_REL_STEP: f64 = 2e-6;
 const JACOBIAN_FLOOR: f64 = 1.0;
 
 /// The integrator's own dynamic state: the linear part and the previous point (saved with the
@@ -93,7 +97,6 @@ pub struct PhiCache {
     acc: Vec<f64>,
     xp: Vec<f64>,
     fp: Vec<f64>,
-    fm: Vec<f64>,
     /// (h L)^T.
     hl_t: Vec<f64>,
 }
@@ -170,7 +173,7 @@ impl EtdState {
         (v - v0).abs() > REFRESH_AIRSPEED_REL * v0.abs() || (h - h0).abs() > REFRESH_ALTITUDE_M
     }
 
-    /// Recomputes L at `x` (with `fx` = f(x)) by central differences of `f`.
+    /// Recomputes L at `x` (with `fx` = f(x)) by forward differences of `f`.
     fn refresh(
         &mut self,
         x: &[f64],
@@ -183,23 +186,17 @@ impl EtdState {
         cache.xp.clear();
         cache.xp.extend_from_slice(x);
         cache.fp.resize(n, 0.0);
-        cache.fm.resize(n, 0.0);
         for (j, &xj) in x.iter().enumerate() {
             let delta = JACOBIAN_REL_STEP * xj.abs().max(JACOBIAN_FLOOR);
-            // Central differences; one-sided where a side leaves the model's domain (a full
-            // tank cannot take more fuel); a column neither side can evaluate stays zero.
-            cache.xp[j] = xj + delta;
-            let plus = f(&cache.xp, &mut cache.fp).is_ok();
-            cache.xp[j] = xj - delta;
-            let minus = f(&cache.xp, &mut cache.fm).is_ok();
+            // Backwards where the forward point leaves the model's domain (a full tank cannot
+            // take more fuel); a column neither side can evaluate stays zero.
+            let signed = [delta, -delta].into_iter().find(|&d| {
+                cache.xp[j] = xj + d;
+                f(&cache.xp, &mut cache.fp).is_ok()
+            });
             cache.xp[j] = xj;
             for (i, f0) in fx.iter().enumerate() {
-                self.l[i * n + j] = match (plus, minus) {
-                    (true, true) => (cache.fp[i] - cache.fm[i]) / (2.0 * delta),
-                    (true, false) => (cache.fp[i] - f0) / delta,
-                    (false, true) => (f0 - cache.fm[i]) / delta,
-                    (false, false) => 0.0,
-                };
+                self.l[i * n + j] = signed.map_or(0.0, |d| (cache.fp[i] - f0) / d);
             }
         }
         self.x_ref.clear();
