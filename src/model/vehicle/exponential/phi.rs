@@ -42,6 +42,8 @@ pub struct PhiWork {
     u: Vec<f64>,
     /// The diagonal of the balancing D.
     d: Vec<f64>,
+    /// The doublings of the last computation (s).
+    pub doublings: u32,
 }
 
 /// `out = a b` (n x n, row-major), row i of `out` as the sum of the rows of `b` weighted by
@@ -132,6 +134,7 @@ pub fn phi_functions_into(a: &[f64], n: usize, w: &mut PhiWork) -> bool {
     } else {
         0
     };
+    w.doublings = s as u32;
     let scale = 0.5f64.powi(s);
     for x in w.x.iter_mut() {
         *x *= scale;
@@ -265,6 +268,53 @@ mod tests {
                 diff < 1e-11 * scale,
                 "phi_{k}: difference {diff:e} of {scale:e}"
             );
+        }
+    }
+
+    /// The balancing: h M with M a modal block [[0, 1], [-omega^2, -2 zeta omega]] at
+    /// omega = 200 rad/s coupled to a slow state, h = 0.01 s (1-norm 400: 10 doublings
+    /// unbalanced), and A = D h M D^-1 with D = diag(1e4, 1, 1e-3) (mixed units, not powers of
+    /// 2). Balanced, the norm comes near omega h = 2: at most 3 doublings. phi_k(A) matches
+    /// D phi_k(hM) D^-1 entry by entry to 1e-13 of d_i / d_j times the largest entry of
+    /// phi_k(hM) (the similarity is exact in theory; this is round-off of a few doublings).
+    #[test]
+    fn analytic_badly_scaled_matrix_is_balanced() {
+        let (w, zeta, h) = (200.0, 0.02, 0.01);
+        let m = DMatrix::from_row_slice(
+            3,
+            3,
+            &[
+                0.0,
+                h,
+                0.0,
+                -w * w * h,
+                -2.0 * zeta * w * h,
+                0.3 * h,
+                0.0,
+                50.0 * h,
+                -0.1 * h,
+            ],
+        );
+        let d = [1e4, 1.0, 1e-3];
+        let a = DMatrix::from_fn(3, 3, |i, j| d[i] * m[(i, j)] / d[j]);
+        let row_major: Vec<f64> = (0..9).map(|k| a[(k / 3, k % 3)]).collect();
+        let mut work = PhiWork::default();
+        assert!(phi_functions_into(&row_major, 3, &mut work));
+        assert!(work.doublings <= 3, "{} doublings", work.doublings);
+        let got = [&work.e, &work.p1, &work.p2, &work.p3].map(|p| DMatrix::from_row_slice(3, 3, p));
+        for (k, (g, want)) in got.iter().zip(phi_functions(&m)).enumerate() {
+            let scale = want.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+            for i in 0..3 {
+                for j in 0..3 {
+                    let diff = (g[(i, j)] - d[i] * want[(i, j)] / d[j]).abs();
+                    assert!(
+                        diff < 1e-13 * scale * d[i] / d[j],
+                        "phi_{k}[{i}][{j}]: {} against {}",
+                        g[(i, j)],
+                        d[i] * want[(i, j)] / d[j]
+                    );
+                }
+            }
         }
     }
 }
