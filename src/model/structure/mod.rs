@@ -46,6 +46,11 @@ pub struct Structure {
     dry_mass_q: Vec<f64>,
     full_fuel_q: Vec<f64>,
     second_moment_q: Vec<f64>,
+    /// Zeroth, first and second moments about the nose (kg/m, kg, kg m per m of span) of the
+    /// dry line mass and of the full tank's: the line mass is dry + f full for the fill
+    /// fraction f, so its moments are these combined (computed once).
+    dry_moments: [f64; 3],
+    full_fuel_moments: [f64; 3],
 }
 
 /// Largest fuel load above capacity accepted as round-off (relative).
@@ -107,6 +112,24 @@ impl Structure {
             dry_mass_q,
             full_fuel_q,
             second_moment_q,
+            dry_moments: [0.0; 3],
+            full_fuel_moments: [0.0; 3],
+        };
+        let moments = |line_mass: &[f64]| {
+            let r = &structure.rule;
+            let mut m = [0.0; 3];
+            for ((s, w), lm) in r.nodes_m.iter().zip(&r.weights_m).zip(line_mass) {
+                let dm = w * lm;
+                m[0] += dm;
+                m[1] += dm * s;
+                m[2] += dm * s * s;
+            }
+            m
+        };
+        let structure = Structure {
+            dry_moments: moments(&structure.dry_mass_q),
+            full_fuel_moments: moments(&structure.full_fuel_q),
+            ..structure
         };
         let has_mass = structure.mass_properties(0.0)?.mass_kg_per_m > 0.0;
         if !has_mass {
@@ -190,19 +213,7 @@ impl Structure {
     /// Total mass, cg and pitch inertia with `fuel_kg_per_m` on board.
     pub fn mass_properties(&self, fuel_kg_per_m: f64) -> ModelResult<MassProperties> {
         let f = self.fuel_fraction(fuel_kg_per_m)?;
-        let (mut m0, mut m1, mut m2) = (0.0, 0.0, 0.0);
-        for ((s, w), m) in self
-            .rule
-            .nodes_m
-            .iter()
-            .zip(&self.rule.weights_m)
-            .zip(self.mass_at_nodes(f))
-        {
-            let dm = w * m;
-            m0 += dm;
-            m1 += dm * s;
-            m2 += dm * s * s;
-        }
+        let [m0, m1, m2] = [0, 1, 2].map(|k| self.dry_moments[k] + f * self.full_fuel_moments[k]);
         Ok(MassProperties::from_moments(
             fuel_kg_per_m,
             m0,
