@@ -214,8 +214,14 @@ impl Plant {
         let mut structure = Structure::from_config(doc)?;
         let g = aero.geometry();
         let mut stations = aero.beam_stations();
-        // where the engine geometry reads the beam (`engine_geometry`)
-        stations.extend([g.forebody_m, g.forebody_m + 0.5 * g.engine_m]);
+        // where the engine geometry reads the beam (`engine_geometry`), and the nose and the
+        // tail (the deflection outputs)
+        stations.extend([
+            g.forebody_m,
+            g.forebody_m + 0.5 * g.engine_m,
+            0.0,
+            g.length_m,
+        ]);
         structure.tabulate_stations(&stations);
         Ok(Plant {
             aero,
