@@ -329,52 +329,49 @@ fn main() {
         .into_iter()
         .flat_map(|h| [(h, None), (h, Some(RK4))])
     {
-        let mut rows = Vec::new();
-        let times: Vec<f64> = (0..3)
-            .map(|_| {
-                let (t, r) = run(h, method, None);
-                rows = r;
-                t
-            })
-            .collect();
-        let name = if method.is_some() {
-            "RK4 (option)"
-        } else {
-            "exponential Adams (default)"
-        };
-        print_row(
-            &format!("| {h} | {name} |"),
-            &times,
-            &rows,
-            &reference,
-            &excursion,
-        );
+        timed_row(h, method, false, &reference, &excursion);
     }
     // An input changing at every step, against RK4 at the reference step with the same input.
     let (_, reference) = run_input(0.01, Some(RK4), Some(REFERENCE_STEP_S), true);
     let excursion = excursions(&reference);
     for method in [None, Some(RK4)] {
-        let mut rows = Vec::new();
-        let times: Vec<f64> = (0..3)
-            .map(|_| {
-                let (t, r) = run_input(0.01, method, None, true);
-                rows = r;
-                t
-            })
-            .collect();
-        let name = if method.is_some() {
-            "RK4 (option), input changing every step"
-        } else {
-            "exponential Adams (default), input changing every step"
-        };
-        print_row(
-            &format!("| 0.01 | {name} |"),
-            &times,
-            &rows,
-            &reference,
-            &excursion,
-        );
+        timed_row(0.01, method, true, &reference, &excursion);
     }
+}
+
+/// Three runs of [`run_input`] at communication step `h` with `method` (None: the default),
+/// printed as one table row against `reference`.
+fn timed_row(
+    h: f64,
+    method: Option<i32>,
+    every_step: bool,
+    reference: &[Vec<f64>],
+    excursion: &[f64],
+) {
+    let mut rows = Vec::new();
+    let times: Vec<f64> = (0..3)
+        .map(|_| {
+            let (t, r) = run_input(h, method, None, every_step);
+            rows = r;
+            t
+        })
+        .collect();
+    let name = match method {
+        Some(_) => "RK4 (option)",
+        None => "exponential Adams (default)",
+    };
+    let input = if every_step {
+        ", input changing every step"
+    } else {
+        ""
+    };
+    print_row(
+        &format!("| {h} | {name}{input} |"),
+        &times,
+        &rows,
+        reference,
+        excursion,
+    );
 }
 
 /// Each compared output's excursion (max - min) over the reference run.
