@@ -240,57 +240,46 @@ fn stepped(from: usize, to: usize, sim: &mut Simulation) {
     }
 }
 
-/// The exponential integrator's history (its Jacobian and previous points) is part of the
-/// saved state: a restored run continues bit for bit, and a restore into a fresh simulation
-/// gives the same continuation as the original; with and without the duct dynamics.
-#[test]
-fn repeat_exponential_integrator_restores_bit_for_bit() {
-    let inp = Inputs {
-        delta_elevator: 0.2f64.to_radians(),
-        ..Inputs::default()
-    };
-    for dynamic in [false, true] {
-        let sc = scenario(6, H, dynamic);
-        let mut a = Simulation::new(DEFAULT_VEHICLE_JSON, &sc, 0.0).expect("initialization");
-        stepped(0, 50, &mut a);
-        let mut saved = Words::default();
-        a.save(&mut saved).expect("save");
-        let mut b = Simulation::new(DEFAULT_VEHICLE_JSON, &sc, 0.0).expect("initialization");
-        b.restore(&mut Words::reading(&saved.words), &inp)
-            .expect("restore");
-        stepped(50, 80, &mut a);
-        stepped(50, 80, &mut b);
-        assert_eq!(a.outputs(), b.outputs());
-        assert_eq!(a.state(), b.state());
-    }
-}
-
-/// With an input that changes at every step (the history moved onto each new input), a save
-/// and a restore into a fresh simulation, given the next step's input as the importer set it
-/// before restoring, continue bit for bit.
-#[test]
-fn repeat_restore_with_an_input_changing_every_step_is_bit_for_bit() {
-    let input = |k: usize| Inputs {
-        delta_elevator: every_step(k),
-        ..Inputs::default()
-    };
+/// Saves `sc` after 50 steps of `input(k)`, restores into a fresh simulation with the input of
+/// the next step (as the importer set it before restoring), and checks that 30 more steps of
+/// both are bit-identical.
+fn assert_restore_continues(sc: &Scenario, input: impl Fn(usize) -> Inputs) {
     let steps = |from: usize, to: usize, sim: &mut Simulation| {
         for k in from..to {
             sim.do_step(k as f64 * H, H, &input(k)).expect("step");
         }
     };
-    let sc = scenario(6, H, false);
-    let mut a = Simulation::new(DEFAULT_VEHICLE_JSON, &sc, 0.0).expect("initialization");
+    let mut a = Simulation::new(DEFAULT_VEHICLE_JSON, sc, 0.0).expect("initialization");
     steps(0, 50, &mut a);
     let mut saved = Words::default();
     a.save(&mut saved).expect("save");
-    let mut b = Simulation::new(DEFAULT_VEHICLE_JSON, &sc, 0.0).expect("initialization");
+    let mut b = Simulation::new(DEFAULT_VEHICLE_JSON, sc, 0.0).expect("initialization");
     b.restore(&mut Words::reading(&saved.words), &input(50))
         .expect("restore");
     steps(50, 80, &mut a);
     steps(50, 80, &mut b);
     assert_eq!(a.outputs(), b.outputs());
     assert_eq!(a.state(), b.state());
+}
+
+/// The exponential integrator's history (its Jacobian and previous points) is part of the
+/// saved state: a restored run continues bit for bit, and a restore into a fresh simulation
+/// gives the same continuation as the original; with and without the duct dynamics, with a
+/// held input and with one that changes at every step (the history moved onto each new input).
+#[test]
+fn repeat_exponential_integrator_restores_bit_for_bit() {
+    let held = |_| Inputs {
+        delta_elevator: 0.2f64.to_radians(),
+        ..Inputs::default()
+    };
+    let changing = |k| Inputs {
+        delta_elevator: every_step(k),
+        ..Inputs::default()
+    };
+    for dynamic in [false, true] {
+        assert_restore_continues(&scenario(6, H, dynamic), held);
+        assert_restore_continues(&scenario(6, H, dynamic), changing);
+    }
 }
 
 /// Simulations with the exponential integrator on several threads are bit-identical to a
