@@ -28,8 +28,9 @@ use HypersonicVehicle::model::vehicle::plant::{
 use HypersonicVehicle::model::vehicle::{default_scenario, Inputs, Simulation};
 
 const STOP_S: f64 = 20.0;
-/// The long cruise (s).
+/// The long cruise (s), and the longer integrator step it is also timed with (s).
 const CRUISE_S: f64 = 7200.0;
+const CRUISE_LONG_STEP_S: f64 = 0.05;
 const REFERENCE_STEP_S: f64 = 5e-4;
 const COMPARED: [&str; 6] = [
     "velocity",
@@ -303,19 +304,23 @@ fn main() {
     }
     println!("; fitted exponent {:.2}", exponent(&tps));
     println!();
-    let cruise = {
-        let mut sim =
-            Simulation::new(DEFAULT_VEHICLE_JSON, &default_scenario(), 0.0).expect("trim");
-        let t0 = Instant::now();
-        for k in 0..CRUISE_S as usize {
-            sim.do_step(k as f64, 1.0, &Inputs::default())
-                .expect("cruise step");
-        }
-        t0.elapsed().as_secs_f64()
+    let (cruise_s, track) = cruise(None);
+    let (cruise_long, track_long) = cruise(Some(CRUISE_LONG_STEP_S));
+    let worst = |i: usize| {
+        track
+            .iter()
+            .zip(&track_long)
+            .map(|(a, b)| (a[i] - b[i]).abs())
+            .fold(0.0, f64::max)
     };
     println!(
         "* two-hour cruise (the default scenario, autopilot on, fuel burning, 1 s communication \
-         steps, in process, one run): {cruise:.1} s"
+         steps, in process, one run each): {cruise_s:.1} s at the default integrator_step; \
+         {cruise_long:.1} s at integrator_step {CRUISE_LONG_STEP_S} s, which differs from the \
+         default by at most {:.1e} in Mach, {:.2} m in altitude, {:.1e} rad/s in omega_1",
+        worst(0),
+        worst(1),
+        worst(2)
     );
     let (_, reference) = run(0.01, Some(RK4), Some(REFERENCE_STEP_S));
     let excursion = excursions(&reference);
@@ -372,6 +377,27 @@ fn timed_row(
         reference,
         excursion,
     );
+}
+
+/// The two-hour cruise at 1 s communication steps with `integrator_step` (None: the default):
+/// the wall time (s) and (Mach, altitude m, omega_1 rad/s) at every minute.
+fn cruise(integrator_step: Option<f64>) -> (f64, Vec<[f64; 3]>) {
+    let mut sc = default_scenario();
+    if let Some(h) = integrator_step {
+        sc.integrator_step = h;
+    }
+    let mut sim = Simulation::new(DEFAULT_VEHICLE_JSON, &sc, 0.0).expect("trim");
+    let mut track = Vec::new();
+    let t0 = Instant::now();
+    for k in 0..CRUISE_S as usize {
+        sim.do_step(k as f64, 1.0, &Inputs::default())
+            .expect("cruise step");
+        if (k + 1) % 60 == 0 {
+            let o = sim.outputs();
+            track.push([o.mach, o.altitude, o.omega[0]]);
+        }
+    }
+    (t0.elapsed().as_secs_f64(), track)
 }
 
 /// Each compared output's excursion (max - min) over the reference run.
