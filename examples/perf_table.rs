@@ -314,7 +314,7 @@ fn main() {
             .fold(0.0, f64::max)
     };
     println!(
-        "* two-hour cruise (the default scenario, autopilot on, fuel burning, 1 s communication \
+        "* two-hour cruise (the default scenario at constant mass, autopilot on, 1 s communication \
          steps, in process, one run each): {cruise_s:.1} s at the default integrator_step; \
          {cruise_long:.1} s at integrator_step {CRUISE_LONG_STEP_S} s, which differs from the \
          default by at most {:.1e} in Mach, {:.2} m in altitude, {:.1e} rad/s in omega_1",
@@ -379,10 +379,13 @@ fn timed_row(
     );
 }
 
-/// The two-hour cruise at 1 s communication steps with `integrator_step` (None: the default):
+/// The two-hour cruise at 1 s communication steps with `integrator_step` (None: the default),
+/// at constant mass:
 /// the wall time (s) and (Mach, altitude m, omega_1 rad/s) at every minute.
 fn cruise(integrator_step: Option<f64>) -> (f64, Vec<[f64; 3]>) {
     let mut sc = default_scenario();
+    // the README's two-hour cruise: the configured fuel lasts about 36 minutes
+    sc.constant_mass = true;
     if let Some(h) = integrator_step {
         sc.integrator_step = h;
     }
