@@ -16,10 +16,10 @@ const STEPS: usize = 2000;
 const DOUBLET: [(usize, f64); 3] = [(200, 1.0), (300, -1.0), (400, 0.0)];
 
 /// The third mode no worse than RK4 at 0.01 s (issue 11: 1.3e-2 of its excursion; measured
-/// 3.2e-4 with the exponential integrator, 3.5e-2 with RK4 on this vehicle).
+/// 2.0e-4 with the exponential integrator, 3.4e-2 with RK4 on this vehicle).
 const MODE3_TARGET: f64 = 1.3e-2;
 /// The rigid-body states within 3e-5 of their excursions (issue 11; RK4 at 0.01 s: 3.0e-5 on
-/// pitch rate; the exponential integrator, measured: 1.7e-7 (h) to 2.6e-6 (Q)).
+/// pitch rate; the exponential integrator, measured: 3.5e-7 (h) to 2.5e-6 (Q)).
 const RIGID_TARGET: f64 = 3e-5;
 
 /// Every how many communication points the dynamic-propulsion reference is recorded.

@@ -1,7 +1,8 @@
 //! The matrix functions of exponential integrators, phi_0(A) = e^A and
 //! phi_k(A) = sum_j A^j / (j + k)!, for k = 1..3, by scaling and modified squaring (Skaflestad
 //! and Wright, Appl. Numer. Math. 59, 2009): a Taylor polynomial at A / 2^s, where the norm is
-//! at most 1/2, then s doublings
+//! at most 1, evaluated by the Paterson-Stockmeyer scheme (SIAM J. Comput. 2, 1973: six matrix
+//! products for degree 15 instead of Horner's 15), then s doublings
 //!
 //! `phi_k(2X) = 2^-k [e^X phi_k(X) + sum_{j=1..k} phi_j(X) / (k - j)!]`.
 //!
@@ -13,18 +14,23 @@
 //! diagonal in powers of 2, so B is exact and phi_k(A) = D phi_k(B) D^-1 is exact too. The
 //! vehicle's Jacobian mixes units (a modal block [[0, 1], [-omega^2, -2 zeta omega]] has
 //! 1-norm about omega^2, its balanced form about omega): at a 0.01 s step this takes the
-//! scaled 1-norm from 85 (8 doublings) to about 1 (1 doubling); fewer doublings also carry
-//! less round-off.
+//! 1-norm of hL from 85 (7 doublings) to 1.3 (1 doubling); fewer doublings also carry less
+//! round-off.
 
 /// Largest 1-norm of the scaled matrix.
-const SCALED_NORM: f64 = 0.5;
-/// Degree m of the Taylor polynomial of phi_3 at the scaled matrix X (||X||_1 = theta <= 1/2).
+const SCALED_NORM: f64 = 1.0;
+/// Degree m of the Taylor polynomial of phi_3 at the scaled matrix X (||X||_1 = theta <= 1).
 /// The neglected tail sum_{j>m} X^j / (j + 3)! has norm at most
-/// theta^(m+1) / (m + 4)! / (1 - theta / (m + 5)) = 5.9e-18 for m = 12, while
-/// ||phi_3(X)|| >= 1/6 - sum_{j>=1} theta^j / (j + 3)! = 0.144: relative 4.1e-17, below the
-/// unit round-off 1.1e-16 (m = 11 would leave 1.3e-15). phi_2, phi_1 and e^X follow by
-/// `phi_(k-1) = I / (k-1)! + X phi_k`, which multiplies the tail by X (norm <= 1/2) each time.
-const TAYLOR_DEGREE: usize = 12;
+/// theta^(m+1) / (m + 4)! / (1 - theta / (m + 5)) = 8.6e-18 for m = 15, while
+/// ||phi_3(X)|| >= 1/6 - sum_{j>=1} theta^j / (j + 3)! = 1/6 - (e - 8/3) = 0.115: relative
+/// 7.5e-17, below the unit round-off 1.1e-16 (m = 14 would leave 1.4e-15). phi_2, phi_1 and
+/// e^X follow by `phi_(k-1) = I / (k-1)! + X phi_k`, which multiplies the tail by X (norm <= 1)
+/// while the function's norm grows (||phi_2|| >= 1/2 - (e - 5/2) = 0.28).
+const TAYLOR_DEGREE: usize = 15;
+/// The Paterson-Stockmeyer block: X^2..X^4 are formed (3 products), the polynomial is a
+/// polynomial in X^4 with matrix coefficients of degree 3 (linear combinations of I, X, X^2,
+/// X^3), evaluated by Horner in X^4 (TAYLOR_DEGREE / 4 = 3 products).
+const PS_BLOCK: usize = 4;
 /// Sweeps of the balancing before it stops (it converges in a few; this bounds the work).
 const BALANCE_SWEEPS: usize = 20;
 
@@ -40,6 +46,8 @@ pub struct PhiWork {
     x: Vec<f64>,
     t: Vec<f64>,
     u: Vec<f64>,
+    /// X^2 .. X^PS_BLOCK, one after the other.
+    pow: Vec<f64>,
     /// The diagonal of the balancing D.
     d: Vec<f64>,
     /// The doublings of the last computation (s).
@@ -101,6 +109,31 @@ fn balance(m: &mut [f64], n: usize, d: &mut [f64]) {
     }
 }
 
+/// `out (+)= B_i = sum_t c_(i P + t) X^t`, t = 0..PS_BLOCK-1 (X^0 = I, X^1 = `x`, the higher
+/// powers in `pow`), c_j = 1 / (j + 3)! up to TAYLOR_DEGREE and 0 above; `fresh` overwrites.
+fn add_block(out: &mut [f64], i: usize, x: &[f64], pow: &[f64], n: usize, fresh: bool) {
+    let inv_fact = |k: usize| 1.0 / (1..=k).map(|v| v as f64).product::<f64>();
+    let nn = n * n;
+    if fresh {
+        out.fill(0.0);
+    }
+    for t in 0..PS_BLOCK {
+        let j = i * PS_BLOCK + t;
+        if j > TAYLOR_DEGREE {
+            break;
+        }
+        let c = inv_fact(j + 3);
+        match t {
+            0 => add_identity(out, n, c),
+            1 => out.iter_mut().zip(x).for_each(|(o, v)| *o += c * v),
+            _ => {
+                let p = &pow[(t - 2) * nn..(t - 1) * nn];
+                out.iter_mut().zip(p).for_each(|(o, v)| *o += c * v);
+            }
+        }
+    }
+}
+
 /// `m += c I`.
 fn add_identity(m: &mut [f64], n: usize, c: f64) {
     for i in 0..n {
@@ -139,13 +172,20 @@ pub fn phi_functions_into(a: &[f64], n: usize, w: &mut PhiWork) -> bool {
     for x in w.x.iter_mut() {
         *x *= scale;
     }
-    // Horner for phi_3, then phi_k = I / k! + X phi_{k+1} down to phi_0 = e^X.
-    let inv_fact = |k: usize| 1.0 / (1..=k).map(|i| i as f64).product::<f64>();
-    w.p3.fill(0.0);
-    add_identity(&mut w.p3, n, inv_fact(TAYLOR_DEGREE + 3));
-    for j in (0..TAYLOR_DEGREE).rev() {
-        mul(&w.x, &w.p3, n, &mut w.t);
-        add_identity(&mut w.t, n, inv_fact(j + 3));
+    // phi_3's polynomial sum_j X^j / (j + 3)! by Paterson-Stockmeyer, then
+    // phi_k = I / k! + X phi_{k+1} down to phi_0 = e^X.
+    w.pow.resize((PS_BLOCK - 1) * nn, 0.0);
+    for t in 0..PS_BLOCK - 1 {
+        let (done, rest) = w.pow.split_at_mut(t * nn);
+        let prev = if t == 0 { &w.x } else { &done[(t - 1) * nn..] };
+        mul(&w.x, prev, n, &mut rest[..nn]);
+    }
+    let blocks = TAYLOR_DEGREE / PS_BLOCK;
+    add_block(&mut w.p3, blocks, &w.x, &w.pow, n, true);
+    let top = &w.pow[(PS_BLOCK - 2) * nn..];
+    for i in (0..blocks).rev() {
+        mul(&w.p3, top, n, &mut w.t);
+        add_block(&mut w.t, i, &w.x, &w.pow, n, false);
         std::mem::swap(&mut w.p3, &mut w.t);
     }
     mul(&w.x, &w.p3, n, &mut w.p2);
@@ -272,9 +312,9 @@ mod tests {
     }
 
     /// The balancing: h M with M a modal block [[0, 1], [-omega^2, -2 zeta omega]] at
-    /// omega = 200 rad/s coupled to a slow state, h = 0.01 s (1-norm 400: 10 doublings
-    /// unbalanced), and A = D h M D^-1 with D = diag(1e4, 1, 1e-3) (mixed units, not powers of
-    /// 2). Balanced, the norm comes near omega h = 2: at most 3 doublings. phi_k(A) matches
+    /// omega = 200 rad/s coupled to a slow state, h = 0.01 s (1-norm 400), and A = D h M D^-1
+    /// with D = diag(1e4, 1, 1e-3) (mixed units, not powers of 2; 1-norm 100: 7 doublings
+    /// unbalanced). Balanced, the norm comes near omega h = 2: at most 2 doublings. phi_k(A) matches
     /// D phi_k(hM) D^-1 entry by entry to 1e-13 of d_i / d_j times the largest entry of
     /// phi_k(hM) (the similarity is exact in theory; this is round-off of a few doublings).
     #[test]
@@ -300,7 +340,7 @@ mod tests {
         let row_major: Vec<f64> = (0..9).map(|k| a[(k / 3, k % 3)]).collect();
         let mut work = PhiWork::default();
         assert!(phi_functions_into(&row_major, 3, &mut work));
-        assert!(work.doublings <= 3, "{} doublings", work.doublings);
+        assert!(work.doublings <= 2, "{} doublings", work.doublings);
         let got = [&work.e, &work.p1, &work.p2, &work.p3].map(|p| DMatrix::from_row_slice(3, 3, p));
         for (k, (g, want)) in got.iter().zip(phi_functions(&m)).enumerate() {
             let scale = want.iter().fold(0.0f64, |s, v| s.max(v.abs()));
