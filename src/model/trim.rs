@@ -29,8 +29,11 @@ pub struct NewtonOptions {
 }
 
 /// A Broyden step must leave at most this fraction of the residual, else the Jacobian is
-/// differenced again (superlinear convergence cuts it far more; a stale Jacobian does not).
-const BROYDEN_MIN_REDUCTION: f64 = 0.5;
+/// differenced again: a step that still cuts the residual by a tenth keeps the updated
+/// Jacobian, which the next updates go on correcting, as re-differencing costs n evaluations
+/// (the vehicle's trims at Mach 6-10, 22-30 km and flight-path angles 0 and 2 deg: 438
+/// evaluations in all with 0.9, 494 with 0.5).
+const BROYDEN_MIN_REDUCTION: f64 = 0.9;
 
 impl Default for NewtonOptions {
     fn default() -> Self {
