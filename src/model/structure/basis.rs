@@ -105,6 +105,7 @@ impl FreeFreeShape {
     }
 
     /// The transcendental ingredients at x = s / L, each by its library function.
+    #[inline]
     fn phase(&self, x: f64) -> Phase {
         let b = self.beta_l;
         let (sin, cos) = (b * x).sin_cos();
@@ -117,6 +118,7 @@ impl FreeFreeShape {
     }
 
     /// Value and derivatives from the ingredients at the station.
+    #[inline]
     fn derivs(&self, p: Phase) -> ShapeDerivs {
         let b = self.beta_l;
         let e1 = 0.5 * self.a * p.grow;
@@ -169,6 +171,7 @@ impl Shift {
 
     /// By the Taylor series of cos, cosh (to u^8) and sin, sinh (to u^9), which share their
     /// terms up to sign, for |u| <= [`SERIES_MAX_ARG`].
+    #[inline]
     fn series(u: f64) -> Shift {
         let u2 = u * u;
         let u4 = u2 * u2;
@@ -190,6 +193,7 @@ impl Shift {
 impl Phase {
     /// The phase at x + d from the phase at x and the shift by d (angle addition, product of
     /// exponentials).
+    #[inline]
     fn shifted(self, d: Shift) -> Phase {
         Phase {
             sin: self.sin * d.cos + self.cos * d.sin,
@@ -214,7 +218,9 @@ struct PhaseTable {
 impl PhaseTable {
     fn new(shape: &FreeFreeShape, intervals: usize) -> Self {
         let n = intervals as f64;
+        // A power of two about sqrt(n + 1), so that `at` divides by a shift.
         let block = ((intervals + 1) as f64).sqrt().ceil().max(1.0) as usize;
+        let block = block.next_power_of_two();
         let anchors = (0..=intervals)
             .step_by(block)
             .map(|k| shape.phase(k as f64 / n))
@@ -231,18 +237,22 @@ impl PhaseTable {
     }
 
     /// The phase at x = k / n.
+    #[inline]
     fn at(&self, k: usize) -> Phase {
-        self.anchors[k / self.block].shifted(self.steps[k % self.block])
+        let shift = self.block.trailing_zeros();
+        self.anchors[k >> shift].shifted(self.steps[k & (self.block - 1)])
     }
 
     /// The phase at any x: the nearest table point shifted by the series when that is close
-    /// enough (always on [0, 1] for the table of [`Basis::eval_at`]), else the direct phase.
+    /// enough (always on [0, 1] for the tables of [`Basis::eval_grid_and_at`]), else the direct phase.
+    #[inline]
     fn near(&self, shape: &FreeFreeShape, x: f64) -> Phase {
         let n = self.intervals as f64;
-        let k = (x * n).round().clamp(0.0, n);
-        let u = shape.beta_l * (x - k / n);
+        // Nearest point (the cast truncates and saturates, so x < 0 and NaN give 0).
+        let k = ((x * n + 0.5) as usize).min(self.intervals);
+        let u = shape.beta_l * (x - k as f64 / n);
         if u.abs() <= SERIES_MAX_ARG {
-            self.at(k as usize).shifted(Shift::series(u))
+            self.at(k).shifted(Shift::series(u))
         } else {
             shape.phase(x)
         }
@@ -276,38 +286,44 @@ impl Basis {
         RIGID_SHAPES + self.flexible.len()
     }
 
-    /// Value and derivatives of every basis function at each of `stations_m`, point-major
-    /// (`[k * count() + j]`). The flexible shapes go through a [`PhaseTable`] fine enough
-    /// that every station is within [`SERIES_MAX_ARG`] of a table point, so the cost is a few
-    /// dozen multiplications per value instead of four library calls; the values equal
-    /// [`FreeFreeShape::eval`] to a few ulp of the largest term.
-    pub fn eval_at(&self, stations_m: &[f64]) -> Vec<ShapeDerivs> {
+    /// Value and derivatives of every basis function on the uniform grid s_k = L k /
+    /// `grid_intervals` (k = 0..=grid_intervals) and at each of `stations_m`, both
+    /// point-major (`[k * count() + j]`). Each flexible shape goes through one [`PhaseTable`]
+    /// whose points include the grid's and lie close enough that every station is within
+    /// [`SERIES_MAX_ARG`] of one, so a value costs a few dozen multiplications instead of
+    /// four library calls; the values equal [`FreeFreeShape::eval`] to a few ulp of the
+    /// largest term.
+    pub fn eval_grid_and_at(
+        &self,
+        grid_intervals: usize,
+        stations_m: &[f64],
+    ) -> (Vec<ShapeDerivs>, Vec<ShapeDerivs>) {
         // Table points at most SERIES_MAX_ARG / b_max apart in x: every x within half that.
         let b_max = self.flexible.last().map_or(0.0, |f| f.beta_l);
-        let intervals = (0.5 * b_max / SERIES_MAX_ARG).ceil().max(1.0) as usize;
-        let inv_length = 1.0 / self.length_m;
-        self.tabulate(stations_m, intervals, |table, shape, _, s| {
-            table.near(shape, s * inv_length)
-        })
-    }
-
-    /// [`Basis::eval_at`] on the uniform grid s_k = L k / `intervals` (k = 0..=intervals),
-    /// where the table points are the stations (no series).
-    pub fn eval_grid(&self, intervals: usize) -> Vec<ShapeDerivs> {
-        let n = intervals as f64;
-        let stations: Vec<f64> = (0..=intervals)
+        let needed = (0.5 * b_max / SERIES_MAX_ARG).ceil().max(1.0) as usize;
+        let grid_intervals = grid_intervals.max(1);
+        let per_grid = needed.div_ceil(grid_intervals);
+        let tables: Vec<PhaseTable> = (self.flexible.iter())
+            .map(|f| PhaseTable::new(f, grid_intervals * per_grid))
+            .collect();
+        let n = grid_intervals as f64;
+        let grid: Vec<f64> = (0..=grid_intervals)
             .map(|k| self.length_m * k as f64 / n)
             .collect();
-        self.tabulate(&stations, intervals, |table, _, k, _| table.at(k))
+        let at_grid = self.tabulate(&grid, |j, k, _| tables[j].at(k * per_grid));
+        let inv_length = 1.0 / self.length_m;
+        let at_stations = self.tabulate(stations_m, |j, _, s| {
+            tables[j].near(&self.flexible[j], s * inv_length)
+        });
+        (at_grid, at_stations)
     }
 
     /// The rigid shapes at `stations_m` and the flexible ones from their ingredients `phase`
-    /// (given the shape's table of `intervals`, the shape, the station's index and station).
+    /// (given the flexible shape's index, the station's index and the station).
     fn tabulate(
         &self,
         stations_m: &[f64],
-        intervals: usize,
-        phase: impl Fn(&PhaseTable, &FreeFreeShape, usize, f64) -> Phase,
+        phase: impl Fn(usize, usize, f64) -> Phase,
     ) -> Vec<ShapeDerivs> {
         let nb = self.count();
         let mut out = vec![[0.0; 3]; stations_m.len() * nb];
@@ -316,10 +332,9 @@ impl Basis {
             chunk[1] = [2.0 * s / self.length_m - 1.0, 2.0 / self.length_m, 0.0];
         }
         for (j, shape) in self.flexible.iter().enumerate() {
-            let table = PhaseTable::new(shape, intervals);
             let per_point = out.chunks_exact_mut(nb).zip(stations_m).enumerate();
             for (k, (chunk, s)) in per_point {
-                chunk[RIGID_SHAPES + j] = shape.derivs(phase(&table, shape, k, *s));
+                chunk[RIGID_SHAPES + j] = shape.derivs(phase(j, k, *s));
             }
         }
         out
@@ -433,28 +448,31 @@ mod tests {
     fn analytic_tabulated_basis_matches_direct_evaluation() {
         const ULPS: f64 = 8.0 * f64::EPSILON;
         let length = 30.48;
-        for n_flexible in [1, 12, 60] {
+        for (n_flexible, grid_intervals) in [(1, 400), (12, 400), (12, 7), (60, 400)] {
             let basis = Basis::new(length, n_flexible);
-            let mut stations: Vec<f64> = (0..=400).map(|k| length * k as f64 / 400.0).collect();
-            stations.extend((0..97).map(|k| length * ((k as f64 * 0.618_034) % 1.0)));
+            let grid_at = |k: usize| length * k as f64 / grid_intervals as f64;
+            let stations: Vec<f64> = (0..97)
+                .map(|k| length * ((k as f64 * 0.618_034) % 1.0))
+                .chain([0.0, length])
+                .collect();
             let nb = basis.count();
-            let at = basis.eval_at(&stations);
-            let grid = basis.eval_grid(400);
-            for (k, s) in stations.iter().enumerate() {
-                for (j, shape) in basis.flexible.iter().enumerate() {
-                    let want = shape.eval(*s);
-                    let scale = shape.beta_l() / length;
-                    let tables = [Some(&at), (k <= 400).then_some(&grid)];
-                    for got in tables.into_iter().flatten() {
+            let (grid, at) = basis.eval_grid_and_at(grid_intervals, &stations);
+            let grid_stations = (0..=grid_intervals).map(grid_at);
+            let tables = [(&grid, grid_stations.collect::<Vec<_>>()), (&at, stations)];
+            for (got, stations) in tables {
+                for (k, s) in stations.iter().enumerate() {
+                    for (j, shape) in basis.flexible.iter().enumerate() {
+                        let want = shape.eval(*s);
+                        let scale = shape.beta_l() / length;
                         for d in 0..3 {
                             let tol = ULPS * (1.0 + shape.beta_l()) * scale.powi(d as i32);
                             let err = (got[k * nb + RIGID_SHAPES + j][d] - want[d]).abs();
                             assert!(err <= tol, "n={} s={s} d={d}: {err:e} > {tol:e}", j + 1);
                         }
                     }
+                    assert_eq!(got[k * nb][0], 1.0);
+                    assert_eq!(got[k * nb + 1][0], 2.0 * s / length - 1.0);
                 }
-                assert_eq!(at[k * nb][0], 1.0);
-                assert_eq!(at[k * nb + 1][0], 2.0 * s / length - 1.0);
             }
         }
     }

@@ -24,7 +24,7 @@ pub use material::{ModulusCurve, TemperatureProfile};
 pub use modes::{ModalDeformation, ModeWork, Modes};
 
 use crate::model::error::{ModelError, ModelResult};
-use basis::{Basis, ShapeDerivs};
+use basis::Basis;
 use modes::BasisTables;
 use quadrature::CompositeRule;
 
@@ -76,12 +76,12 @@ impl Structure {
         );
         let basis = Basis::new(p.length_m, p.basis_functions);
         let nb = basis.count();
-        let at_grid: Vec<ShapeDerivs> = basis.eval_grid(p.grid_intervals);
+        let (at_grid, at_nodes) = basis.eval_grid_and_at(p.grid_intervals, &rule.nodes_m);
         let tables = BasisTables {
             n_basis: nb,
             length_m: p.length_m,
             weights_m: rule.weights_m.clone(),
-            at_nodes: basis.eval_at(&rule.nodes_m),
+            at_nodes,
             grid_intervals: p.grid_intervals,
             at_grid,
         };

@@ -205,11 +205,13 @@ fn assemble(tables: &BasisTables, w: &mut ModeWork) {
     let per_node = tables.at_nodes.chunks_exact(nb);
     for (((phi, wq), mq), eq) in per_node.zip(&tables.weights_m).zip(&w.mass_q).zip(&w.ei_q) {
         let (wm, wk) = (wq * mq, wq * eq);
-        for i in 0..nb {
-            let (vi, ci) = (wm * phi[i][0], wk * phi[i][2]);
-            for j in i..nb {
-                m[i * nb + j] += vi * phi[j][0];
-                k[i * nb + j] += ci * phi[j][2];
+        let rows = m.chunks_exact_mut(nb).zip(k.chunks_exact_mut(nb));
+        for (i, ((m_row, k_row), phi_i)) in rows.zip(phi).enumerate() {
+            let (vi, ci) = (wm * phi_i[0], wk * phi_i[2]);
+            let (m_row, k_row, phi_j) = (&mut m_row[i..], &mut k_row[i..], &phi[i..]);
+            for j in 0..phi_j.len().min(m_row.len()).min(k_row.len()) {
+                m_row[j] += vi * phi_j[j][0];
+                k_row[j] += ci * phi_j[j][2];
             }
         }
     }
@@ -300,15 +302,16 @@ fn build(tables: &BasisTables, w: &ModeWork, zeta: f64, modes: &mut Modes) {
         let coef = &w.cand_coef[c * nb..(c + 1) * nb];
         modes.omega_rad_s.push(w.cand_omega[c]);
         modes.generalized_mass_kg_per_m.push(w.cand_mass[c]);
+        let start = modes.coefficients.len();
         modes.coefficients.extend(coef.iter().map(|cj| cj * sign));
+        let signed = &modes.coefficients[start..];
         modes.tracking_mac.push(mac);
         for point in tables.at_grid.chunks_exact(nb) {
             let mut d = [0.0; 3];
-            for (b, cj) in point.iter().zip(coef) {
-                let cj = cj * sign;
-                for (dk, bk) in d.iter_mut().zip(b) {
-                    *dk += cj * bk;
-                }
+            for (b, cj) in point.iter().zip(signed) {
+                d[0] += cj * b[0];
+                d[1] += cj * b[1];
+                d[2] += cj * b[2];
             }
             modes.grid.push(d);
         }
