@@ -325,17 +325,13 @@ impl Basis {
         stations_m: &[f64],
         phase: impl Fn(usize, usize, f64) -> Phase,
     ) -> Vec<ShapeDerivs> {
-        let nb = self.count();
-        let mut out = vec![[0.0; 3]; stations_m.len() * nb];
-        for (chunk, s) in out.chunks_exact_mut(nb).zip(stations_m) {
-            chunk[0] = [1.0, 0.0, 0.0];
-            chunk[1] = [2.0 * s / self.length_m - 1.0, 2.0 / self.length_m, 0.0];
-        }
-        for (j, shape) in self.flexible.iter().enumerate() {
-            let per_point = out.chunks_exact_mut(nb).zip(stations_m).enumerate();
-            for (k, (chunk, s)) in per_point {
-                chunk[RIGID_SHAPES + j] = shape.derivs(phase(j, k, *s));
-            }
+        // Filled in order (not zeroed first: the tables are a few hundred kB).
+        let mut out = Vec::with_capacity(stations_m.len() * self.count());
+        for (k, &s) in stations_m.iter().enumerate() {
+            out.push([1.0, 0.0, 0.0]);
+            out.push([2.0 * s / self.length_m - 1.0, 2.0 / self.length_m, 0.0]);
+            let flexible = self.flexible.iter().enumerate();
+            out.extend(flexible.map(|(j, shape)| shape.derivs(phase(j, k, s))));
         }
         out
     }
