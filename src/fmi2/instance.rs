@@ -56,6 +56,8 @@ pub struct Instance {
     pub mode: Mode,
     resource_dir: Option<PathBuf>,
     default_config: String,
+    /// The same, parsed.
+    default_doc: serde_json::Value,
     values: Values,
     /// Parameters or inputs changed since the outputs were last computed.
     dirty: bool,
@@ -82,13 +84,19 @@ pub const INSTANCE_MAGIC: u64 = 0x4856_5f46_4d55_3230; // "HV_FMU20"
 pub type Status = fmi2Status;
 
 impl Instance {
-    pub fn new(logger: Logger, resource_dir: Option<PathBuf>, default_config: String) -> Instance {
+    pub fn new(
+        logger: Logger,
+        resource_dir: Option<PathBuf>,
+        default_config: String,
+        default_doc: serde_json::Value,
+    ) -> Instance {
         Instance {
             magic: INSTANCE_MAGIC,
             logger,
             mode: Mode::Instantiated,
             resource_dir,
             default_config,
+            default_doc,
             values: Values::start(),
             dirty: true,
             changed_inputs: 0,
@@ -172,7 +180,7 @@ impl Instance {
             Err(e) => return self.err(&e),
         };
         let inputs = self.inputs();
-        match Simulation::new(&config, &scenario, self.start_time) {
+        match Simulation::from_document(&config, &scenario, self.start_time) {
             Ok(sim) => {
                 self.sim = Some(sim);
                 self.time = self.start_time;
@@ -193,13 +201,19 @@ impl Instance {
         }
     }
 
-    /// The named configuration with its `"base"` layers resolved (model::config::resolve_text).
-    fn read_config(&self, name: &str) -> Result<String, String> {
+    /// The named configuration, parsed, with its `"base"` layers resolved
+    /// (model::config::resolve); the default one from the document parsed at instantiation.
+    fn read_config(&self, name: &str) -> Result<serde_json::Value, String> {
         let load = |n: &str| {
             self.read_file(n)
                 .map_err(crate::model::error::ModelError::Config)
         };
-        crate::model::config::resolve_text(&self.read_file(name)?, &load).map_err(|e| e.to_string())
+        let resolved = if name == vars::STRING_START[vars::string::VEHICLE_CONFIG] {
+            crate::model::config::resolve_document(self.default_doc.clone(), &load)
+        } else {
+            crate::model::config::resolve(&self.read_file(name)?, &load)
+        };
+        resolved.map_err(|e| e.to_string())
     }
 
     fn read_file(&self, name: &str) -> Result<String, String> {
@@ -764,7 +778,7 @@ impl Instance {
                     Some(existing) if existing.built_for(&scenario) => existing.clone(),
                     _ => {
                         let config = self.read_config(&scenario.vehicle_config)?;
-                        Simulation::new(&config, &scenario, f.start_time)
+                        Simulation::from_document(&config, &scenario, f.start_time)
                             .map_err(|e| e.to_string())?
                     }
                 };

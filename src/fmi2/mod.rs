@@ -22,8 +22,9 @@ fmi2_export::export_fmi2!(Instance);
 impl Model for Instance {
     const GUID: &'static str = variables::GUID;
     const LOG_CATEGORIES: &'static [&'static str] = &variables::LOG_CATEGORIES;
-    /// The resources directory (None: none given) and the vehicle configuration's text.
-    type Setup = (Option<PathBuf>, String);
+    /// The resources directory (None: none given) and the vehicle configuration's text and
+    /// parsed document.
+    type Setup = (Option<PathBuf>, String, serde_json::Value);
 
     /// Reads the vehicle configuration: `resources/<vehicle_config>` (checked by parsing it),
     /// or the one built into the library when no resource location is given.
@@ -34,20 +35,22 @@ impl Model for Instance {
                 logger.event(
                     "no resource location given: using the vehicle configuration built into the library",
                 );
-                Ok((None, crate::model::config::DEFAULT_VEHICLE_JSON.to_string()))
+                let text = crate::model::config::DEFAULT_VEHICLE_JSON;
+                let doc = crate::model::config::parse(text).map_err(|e| e.to_string())?;
+                Ok((None, text.to_string(), doc))
             }
             Some(loc) => {
                 let dir = uri::resource_dir(loc)?;
                 let text = resources::read_text(&dir, config_name)?;
-                crate::model::config::parse(&text)
+                let doc = crate::model::config::parse(&text)
                     .map_err(|e| format!("{}: {e}", dir.join(config_name).display()))?;
-                Ok((Some(dir), text))
+                Ok((Some(dir), text, doc))
             }
         }
     }
 
-    fn new(logger: Logger, (dir, config): Self::Setup) -> Self {
-        Instance::new(logger, dir, config)
+    fn new(logger: Logger, (dir, config, doc): Self::Setup) -> Self {
+        Instance::new(logger, dir, config, doc)
     }
 
     fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> fmi2Status {

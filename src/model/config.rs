@@ -43,13 +43,12 @@ pub fn resolve(
     resolve_layers(json, load, 0)
 }
 
-/// [`resolve`] as text: `json` itself when it names no base (so a plain configuration is parsed
-/// once, as before), the merged document otherwise.
-pub fn resolve_text(json: &str, load: &dyn Fn(&str) -> ModelResult<String>) -> ModelResult<String> {
-    if parse(json)?.get(BASE_KEY).is_none() {
-        return Ok(json.to_string());
-    }
-    Ok(resolve(json, load)?.to_string())
+/// [`resolve`] of an already parsed document.
+pub fn resolve_document(
+    doc: serde_json::Value,
+    load: &dyn Fn(&str) -> ModelResult<String>,
+) -> ModelResult<serde_json::Value> {
+    resolve_doc(doc, load, 0)
 }
 
 fn resolve_layers(
@@ -57,7 +56,14 @@ fn resolve_layers(
     load: &dyn Fn(&str) -> ModelResult<String>,
     depth: usize,
 ) -> ModelResult<serde_json::Value> {
-    let mut doc = parse(json)?;
+    resolve_doc(parse(json)?, load, depth)
+}
+
+fn resolve_doc(
+    mut doc: serde_json::Value,
+    load: &dyn Fn(&str) -> ModelResult<String>,
+    depth: usize,
+) -> ModelResult<serde_json::Value> {
     let base = match doc.as_object_mut().and_then(|o| o.remove(BASE_KEY)) {
         None => return Ok(doc),
         Some(serde_json::Value::String(name)) => name,

@@ -143,10 +143,22 @@ impl Simulation {
     /// Builds the vehicle from the configuration and the scenario, trims it (when asked) and
     /// sets the initial condition.
     pub fn new(config_json: &str, scenario: &Scenario, t_start_s: f64) -> ModelResult<Simulation> {
-        let doc = crate::model::config::parse(config_json)?;
+        Self::from_document(
+            &crate::model::config::parse(config_json)?,
+            scenario,
+            t_start_s,
+        )
+    }
+
+    /// [`Simulation::new`] from the parsed (and resolved) configuration `doc`.
+    pub fn from_document(
+        doc: &serde_json::Value,
+        scenario: &Scenario,
+        t_start_s: f64,
+    ) -> ModelResult<Simulation> {
         let options = Options::from_scenario(scenario)?;
-        let plant = Plant::from_config(&doc)?;
-        let simcfg: SimulationConfig = crate::model::config::section(&doc, "simulation")?;
+        let plant = Plant::from_config(doc)?;
+        let simcfg: SimulationConfig = crate::model::config::section(doc, "simulation")?;
         let nmodes = plant.structure.retained_modes();
         if nmodes > MAX_REPORTED_MODES {
             return Err(ModelError::Config(format!(
