@@ -110,8 +110,16 @@ fn solve(m1: f64, deflection_rad: f64, gamma: f64, branch: Branch) -> ModelResul
             max_deflection_rad: max_deflection(m1, gamma).0,
         });
     };
-    let beta = polish(m1, deflection_rad, gamma, x.sqrt().asin());
-    let x = beta.sin().powi(2);
+    let (beta, x) = match branch {
+        Branch::Weak => {
+            let x = polish_weak(m1, deflection_rad, gamma, x);
+            (x.sqrt().asin(), x)
+        }
+        Branch::Strong => {
+            let beta = polish(m1, deflection_rad, gamma, x.sqrt().asin());
+            (beta, beta.sin().powi(2))
+        }
+    };
     // Normal Mach number; at zero deflection rounding may leave it a hair below 1.
 
     let mn1 = (m1 * x.sqrt()).max(1.0);
@@ -153,6 +161,48 @@ fn polish(m1: f64, delta: f64, gamma: f64, beta0: f64) -> f64 {
         res = next_res;
     }
     beta
+}
+
+/// [`polish`] for the weak root, without trigonometry but one `tan`: Newton's method on the
+/// theta-beta-M relation in terms of `w = M^2 sin^2(beta) - 1`,
+/// `tan(delta) = G(w) = 2 w sqrt((M^2 - 1 - w) / (1 + w)) / ((g+1) M^2 - 2 w)` (NACA 1135
+/// eq. 139 rewritten; `G` is nearly linear in `w` at small deflections, so the double root at
+/// zero deflection is no trouble), at most two steps, each kept only if it reduces the residual,
+/// none where `d delta / d beta` is below 1e-3 (near the maximum deflection, where the closed
+/// form stands). Returns `sin^2(beta)`.
+fn polish_weak(m1: f64, delta: f64, gamma: f64, x0: f64) -> f64 {
+    let u = m1 * m1;
+    let b2 = u - 1.0;
+    let den0 = (gamma + 1.0) * u;
+    // G(w) and G'(w) = G/w (1 + w (2/D - M^2 / (2 (beta^2 - w)(1 + w)))), with G/w finite at 0
+    let g_and_slope = |w: f64| {
+        let (a, c, den) = (b2 - w, 1.0 + w, den0 - 2.0 * w);
+        let k = 2.0 * (a / c).sqrt() / den;
+        (k * w, k * (1.0 + w * (2.0 / den - 0.5 * u / (a * c))))
+    };
+    let t = delta.tan();
+    let mut w = (u * x0 - 1.0).clamp(0.0, b2);
+    let (g, mut slope) = g_and_slope(w);
+    let mut res = g - t;
+    for _ in 0..2 {
+        if res.abs() <= 1e-15 * t {
+            break;
+        }
+        // d delta / d beta = G' (dw / d beta) / (1 + tan^2), dw / d beta = 2 M^2 sin cos
+        let x = (1.0 + w) / u;
+        let d_delta_d_beta = slope * 2.0 * u * (x * (1.0 - x)).sqrt() / (1.0 + t * t);
+        if d_delta_d_beta.is_nan() || d_delta_d_beta <= 1e-3 {
+            break;
+        }
+        let next = (w - res / slope).clamp(0.0, b2);
+        let (g_next, slope_next) = g_and_slope(next);
+        let next_res = g_next - t;
+        if next_res.is_nan() || next_res.abs() >= res.abs() {
+            break;
+        }
+        (w, res, slope) = (next, next_res, slope_next);
+    }
+    (1.0 + w) / u
 }
 
 /// d(delta)/d(beta) of the theta-beta-M relation [`deflection_of`] (analytic).
@@ -289,6 +339,39 @@ mod tests {
                 assert!((max_deflection_rad - dmax).abs() < 1e-15)
             }
             other => panic!("expected DetachedShock, got {other:?}"),
+        }
+    }
+
+    /// The weak root polished in `w` (no trigonometry) equals the one polished in beta (the
+    /// general [`polish`]) over deflections from 1e-10 of the maximum to 0.999 of it:
+    /// `sin^2(beta)` to 3e-15 relative (at the tiny deflections the increment
+    /// `w = M^2 sin^2(beta) - 1` is below the resolution of `sin^2(beta)`, so this is all
+    /// either can hold) and `w` itself to 1e-12 from 1e-3 of the maximum deflection, up to 0.9
+    /// of it; beyond, where d delta / d beta -> 0 and the closed form's rounding is amplified,
+    /// both to 1e-9.
+    #[test]
+    fn analytic_weak_polish_in_w_equals_polish_in_beta() {
+        for &gamma in &[1.4, 1.3, 5.0 / 3.0] {
+            for &m in &[1.2, 2.0, 3.0, 5.0, 8.0, 15.0, 40.0] {
+                let (dmax, _) = max_deflection(m, gamma);
+                for &f in &[1e-10, 1e-6, 1e-3, 0.1, 0.5, 0.9, 0.99, 0.999] {
+                    let delta = f * dmax;
+                    let x0 = sin2_beta(m, delta, gamma, Branch::Weak).unwrap();
+                    let x_w = polish_weak(m, delta, gamma, x0);
+                    let x_beta = polish(m, delta, gamma, x0.sqrt().asin()).sin().powi(2);
+                    let what = format!("g {gamma} M {m} f {f}: {x_w} {x_beta}");
+                    let (x_tol, w_tol) = if f <= 0.9 {
+                        (3e-15, 1e-12)
+                    } else {
+                        (1e-9, 1e-9)
+                    };
+                    assert!((x_w / x_beta - 1.0).abs() < x_tol, "{what}");
+                    if f >= 1e-3 {
+                        let (w_w, w_beta) = (m * m * x_w - 1.0, m * m * x_beta - 1.0);
+                        assert!((w_w / w_beta - 1.0).abs() < w_tol, "{what}");
+                    }
+                }
+            }
         }
     }
 }
