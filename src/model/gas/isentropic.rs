@@ -89,8 +89,9 @@ pub fn mach_from_area_ratio(ratio: f64, gamma: f64, branch: Branch) -> Option<f6
     mach_from_area_ratio_near(ratio, gamma, branch, start)
 }
 
-/// Iteration cap of the area-Mach inverse (3-6 Newton steps from a start on the branch; the
-/// bisection fallback halves a bracket of ln M at most 60 times to 1e-13).
+/// Iteration cap of the area-Mach inverse (4-6 Newton steps from a start on the branch, up to
+/// 12 near sonic exits; the bisection fallback halves a bracket of ln M at most 60 times to
+/// 1e-13).
 const AREA_INVERSE_MAX_ITER: usize = 200;
 /// Largest Newton step in ln M (a factor e^0.5 = 1.65 in M per step).
 const AREA_INVERSE_MAX_STEP: f64 = 0.5;
@@ -100,7 +101,7 @@ const AREA_INVERSE_MAX_STEP: f64 = 0.5;
 ///
 /// Newton's method on `ln(A/A*)` as a function of `y = ln M`, in which it is nearly linear on
 /// both branches (slope `(M^2 - 1)/X`, X = 1 + (g-1)/2 M^2, tending to -1 as M -> 0 and to
-/// 2/(g-1) as M -> infinity), so that 3-6 steps converge from any start; the step is limited to
+/// 2/(g-1) as M -> infinity), so that a few steps converge from any start; the step is limited to
 /// [`AREA_INVERSE_MAX_STEP`], kept inside a bracket (bisection when it would leave it) and
 /// taken as `M (1 + s/2) / (1 - s/2)` (= `M e^s` to third order in the step, which keeps
 /// Newton's quadratic convergence). Converges to 1e-13 relative.
@@ -109,6 +110,18 @@ pub fn mach_from_area_ratio_near(
     gamma: f64,
     branch: Branch,
     start: f64,
+) -> Option<f64> {
+    area_inverse_observed(ratio, gamma, branch, start, |_| ())
+}
+
+/// [`mach_from_area_ratio_near`], handing every iterate to `observe` (the tests count the
+/// iterations with it; in production it is a no-op that inlines away).
+fn area_inverse_observed(
+    ratio: f64,
+    gamma: f64,
+    branch: Branch,
+    start: f64,
+    mut observe: impl FnMut(f64),
 ) -> Option<f64> {
     if !ratio.is_finite() || ratio < 1.0 {
         return None;
@@ -127,6 +140,7 @@ pub fn mach_from_area_ratio_near(
     };
     let target = ratio.ln();
     for _ in 0..AREA_INVERSE_MAX_ITER {
+        observe(m);
         let fm = ln_area_ratio(m, gamma) - target;
         // keep a bracket: ln(A/A*) falls with M subsonic, rises supersonic
         if (fm > 0.0) == supersonic {
@@ -137,14 +151,18 @@ pub fn mach_from_area_ratio_near(
         // d ln(A/A*) / d ln M = (M^2 - 1) / X
         let slope = (m * m - 1.0) / total_temperature_ratio(m, gamma);
         let s = (-fm / slope).clamp(-AREA_INVERSE_MAX_STEP, AREA_INVERSE_MAX_STEP);
-        let mut next = m * (1.0 + 0.5 * s) / (1.0 - 0.5 * s);
-        if !(next > lo && next < hi) {
-            next = (lo * hi).sqrt();
-        }
+        let next = m * (1.0 + 0.5 * s) / (1.0 - 0.5 * s);
+        // Converged before the bracket test: a converging Newton sequence approaches from one
+        // side, so its last step may land on the bracket's end (bisecting then would throw
+        // the root away).
         if (next - m).abs() <= 1e-13 * m {
             return Some(next);
         }
-        m = next;
+        m = if next > lo && next < hi {
+            next
+        } else {
+            (lo * hi).sqrt()
+        };
     }
     Some(m)
 }
@@ -237,6 +255,33 @@ mod tests {
                         (back / m - 1.0).abs() < 1e-12,
                         "g {g} M {m} from {start}: {back}"
                     );
+                }
+            }
+        }
+    }
+
+    /// From the entry Mach number, the area changes of the engine (contractions to 0.4 and
+    /// expansions to 3 times the area, entry Mach 1.5 to 12) take at most 12 Newton steps (4
+    /// to 6 mostly; more when the exit is nearly sonic, where the slope (M^2 - 1)/X vanishes);
+    /// a converged step that lands on the end of the bracket is taken, not bisected (which
+    /// cost some 30 more steps).
+    #[test]
+    fn analytic_area_inverse_few_steps_from_the_entry() {
+        const MAX_STEPS: usize = 12;
+        for &g in &[1.1, 1.4, 5.0 / 3.0] {
+            for i in 0..2000 {
+                let m1 = 1.5 + 10.5 * i as f64 / 2000.0;
+                for &change in &[0.4, 0.6, 0.8, 0.95, 1.05, 1.5, 3.0] {
+                    let ratio = change * area_ratio(m1, g);
+                    if ratio <= 1.0 {
+                        continue;
+                    }
+                    let mut steps = 0;
+                    let back =
+                        area_inverse_observed(ratio, g, Branch::Supersonic, m1, |_| steps += 1)
+                            .unwrap();
+                    assert!((area_ratio(back, g) / ratio - 1.0).abs() < 1e-12);
+                    assert!(steps <= MAX_STEPS, "g {g} M {m1} x {change}: {steps} steps");
                 }
             }
         }

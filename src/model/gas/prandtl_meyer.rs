@@ -18,8 +18,12 @@ pub fn nu_max(gamma: f64) -> f64 {
     std::f64::consts::FRAC_PI_2 * (((gamma + 1.0) / (gamma - 1.0)).sqrt() - 1.0)
 }
 
-/// Tolerance of the inverse: relative change of the Mach number at the last Newton step.
-const INVERSE_REL_TOL: f64 = 1e-14;
+/// Tolerance of the inverse: relative Newton step of beta at which it stops, after taking the
+/// step. Newton converges quadratically here with `e_(k+1) <= C e_k^2`, C below 2 (see the test
+/// `analytic_inverse_converges_quadratically`), so the error left after a step `s` is about
+/// `C s^2`: 2e-18 at this tolerance, below the rounding of nu itself (this saves the extra
+/// iteration that a tolerance at rounding level would take to confirm convergence).
+const INVERSE_REL_TOL: f64 = 1e-9;
 /// A Newton step this small (relative) that is no smaller than the one before is round-off.
 const ROUND_OFF_STEP: f64 = 1e-11;
 /// Iteration cap of the safeguarded Newton inverse (it converges in 2-6 from the start).
@@ -253,7 +257,12 @@ mod tests {
                         errors.push((b / exact_b - 1.0).abs())
                     })
                     .unwrap();
-                    assert!(((back / m) - 1.0).abs() < 1e-12, "g {gamma} M {m}: {back}");
+                    // to rounding, which nu's flattening (nu' ~ 1/beta^2) magnifies like M
+                    let rounding = 2e-15 * m;
+                    assert!(
+                        ((back / m) - 1.0).abs() < rounding,
+                        "g {gamma} M {m}: {back}"
+                    );
                     assert!(
                         errors.len() <= MAX_ITERATIONS,
                         "g {gamma} M {m}: {} iterations",
