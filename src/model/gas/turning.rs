@@ -417,18 +417,10 @@ mod tests {
             // Up to M = 50: beyond it the reference's own rounding (X1/X2 to a high power)
             // grows past the bound; the coefficient scan above covers M to 1e4.
             for m in machs(400).filter(|&m| (SERIES_MIN_MACH..=50.0).contains(&m)) {
-                let b = (m * m - 1.0_f64).sqrt();
                 let thresholds = SERIES_ORDER_EPS.iter().map(|&(_, largest)| largest);
                 let beyond = [1e-6, 1e-3, 0.01, SERIES_MAX_EPS, 0.1, 0.2, 0.5];
                 for eps in thresholds.chain(beyond) {
-                    let theta = -eps / f_of(b);
-                    let turn = SmallTurn {
-                        theta,
-                        eps,
-                        gamma: g,
-                        u: m * m,
-                        beta: b,
-                    };
+                    let (theta, turn) = expansion_turn(m, eps, g);
                     let s = turn.expansion();
                     let e = exact(m, theta, g).unwrap();
                     let bound = series_error_bound(eps, g, series_order(eps)) + exact_rounding(g);
@@ -443,6 +435,21 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The expansion at Mach `m` whose small-turn parameter is `eps` (its turn, negative, and
+    /// the small turn), bypassing the domain check of `SmallTurn::new`.
+    fn expansion_turn(m: f64, eps: f64, gamma: f64) -> (f64, SmallTurn) {
+        let beta = (m * m - 1.0_f64).sqrt();
+        let theta = -eps / f_of(beta);
+        let turn = SmallTurn {
+            theta,
+            eps,
+            gamma,
+            u: m * m,
+            beta,
+        };
+        (theta, turn)
     }
 
     /// The small-turn domain lies inside the range of the tan series (its largest turn is at
@@ -471,17 +478,9 @@ mod tests {
     fn analytic_lower_orders_within_bound() {
         for &g in &GAMMAS {
             for m in machs(100).filter(|&m| (SERIES_MIN_MACH..=50.0).contains(&m)) {
-                let b = (m * m - 1.0_f64).sqrt();
                 for &(n, largest) in &SERIES_ORDER_EPS {
                     for eps in [largest, 10.0 * largest, 100.0 * largest] {
-                        let theta = -eps / f_of(b);
-                        let turn = SmallTurn {
-                            theta,
-                            eps,
-                            gamma: g,
-                            u: m * m,
-                            beta: b,
-                        };
+                        let (theta, turn) = expansion_turn(m, eps, g);
                         let s = turn.expansion_order(n);
                         let e = exact(m, theta, g).unwrap();
                         let bound = series_error_bound(eps, g, n) + exact_rounding(g);
