@@ -126,6 +126,14 @@ impl Layup {
         &self.cells
     }
 
+    /// Cell indices of layer `layer` (0 = outermost; the cells of a layer are contiguous, in
+    /// the order of the layers); empty past the last layer.
+    pub fn layer_cells(&self, layer: usize) -> Range<usize> {
+        let start: usize = self.layers.iter().take(layer).map(|l| l.nodes).sum();
+        let n = self.layers.get(layer).map_or(0, |l| l.nodes);
+        start..start + n
+    }
+
     /// Cell indices of the innermost layer: the load-bearing structure.
     pub fn structure(&self) -> Range<usize> {
         self.structure.clone()
@@ -213,6 +221,17 @@ mod tests {
         assert_eq!(l.cells[0].d_out_m, 0.0);
         assert!((l.cells[0].thickness_m - 0.5 * l.cells[1].thickness_m).abs() < SUM_TOL_M);
         assert_eq!(l.structure, 9..11);
+        // each layer's cells are one contiguous range, the structure the last
+        let mut covered = 0;
+        for li in 0..l.layers.len() {
+            let r = l.layer_cells(li);
+            assert_eq!(r.start, covered);
+            assert!(l.cells[r.clone()].iter().all(|c| c.layer == li));
+            covered = r.end;
+        }
+        assert_eq!(covered, l.node_count());
+        assert_eq!(l.layer_cells(l.layers.len() - 1), l.structure);
+        assert!(l.layer_cells(l.layers.len()).is_empty());
         let mut depth = [0.0; 11];
         l.node_depths_m(&mut depth);
         assert_eq!(depth[0], 0.0);

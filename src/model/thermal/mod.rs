@@ -353,13 +353,11 @@ impl Thermal {
         layer: usize,
     ) -> ModelResult<f64> {
         let temps = self.wall_temperatures_k(state, i)?;
+        let cells = self.layup().layer_cells(layer);
         let (mut m, mut mt) = (0.0, 0.0);
-        for (c, t) in self
-            .layup()
-            .cells()
+        for (c, t) in self.layup().cells()[cells.clone()]
             .iter()
-            .zip(temps)
-            .filter(|(c, _)| c.layer == layer)
+            .zip(&temps[cells])
         {
             m += c.mass_kg_m2;
             mt += c.mass_kg_m2 * t;
