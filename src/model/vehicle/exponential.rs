@@ -38,6 +38,8 @@ mod phi;
 
 /// Relative airspeed change after which L is refreshed.
 pub const REFRESH_AIRSPEED_REL: f64 = 0.01;
+/// Relative change of a modal frequency after which L is refreshed.
+pub const REFRESH_OMEGA_REL: f64 = 2e-3;
 /// Altitude change (m) after which L is refreshed.
 pub const REFRESH_ALTITUDE_M: f64 = 500.0;
 /// Steps closer than this fraction are the same step (the difference is round-off of the
@@ -77,6 +79,9 @@ pub struct EtdState {
     /// usable).
     pub x_prev2: Vec<f64>,
     pub f_prev2: Vec<f64>,
+    /// The modal frequencies (rad/s) L was last marked stale for (set by the caller; see
+    /// [`EtdState::modes_resolved`]).
+    pub omega_ref: Vec<f64>,
 }
 
 /// phi1(hL), phi2(hL) and phi3(hL) for one step size and one L (derived from the state, so not
@@ -105,6 +110,27 @@ impl EtdState {
     /// Marks L for refresh (the modes changed).
     pub fn invalidate(&mut self) {
         self.stale = true;
+    }
+
+    /// The modes were re-solved, with frequencies `omegas`: the history ends (f changed under
+    /// it), and L is marked for refresh once some frequency has moved by more than
+    /// [`REFRESH_OMEGA_REL`] since the frequencies L was last refreshed for (or the count
+    /// changed). A fuel-burning flight re-solves every few seconds with frequency changes of
+    /// about 2e-4; L only needs to be near the Jacobian (the remainder f - L x carries the
+    /// rest), so refreshing at every re-solution cost n evaluations for nothing.
+    pub fn modes_resolved(&mut self, omegas: impl ExactSizeIterator<Item = f64> + Clone) {
+        self.forget_history();
+        let moved = omegas.len() != self.omega_ref.len()
+            || omegas.clone().zip(&self.omega_ref).any(|(w, w0)| {
+                // NaN counts as moved
+                let near = (w - w0).abs() <= REFRESH_OMEGA_REL * w0.abs();
+                !near
+            });
+        if moved {
+            self.invalidate();
+            self.omega_ref.clear();
+            self.omega_ref.extend(omegas);
+        }
     }
 
     /// Forgets the previous point (the next step starts with ETD2RK). The last step length

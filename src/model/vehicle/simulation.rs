@@ -241,6 +241,9 @@ impl Simulation {
         if ic.trim {
             sim.trim()?;
         }
+        // L will first be computed for the modes in force now
+        let modes = &sim.slow.modes;
+        sim.state.fast.etd.omega_ref = (0..modes.count()).map(|i| modes.omega_rad_s(i)).collect();
         sim.vehicle.opts.dynamic_propulsion = options.dynamic_propulsion;
         sim.vehicle.opts.piston_reference_m_s = Some(body_velocity(
             sim.state.fast.x[Layout::V],
@@ -400,8 +403,9 @@ impl Simulation {
                     .structure_update(plant, &fast.x, fast.t_s, &mut self.slow)
                     .map_err(at)?;
                 if self.state.models.modes_time_s != solved_at {
-                    fast.etd.invalidate(); // the modes changed under the linear part
-                    fast.etd.forget_history();
+                    let modes = &self.slow.modes;
+                    fast.etd
+                        .modes_resolved((0..modes.count()).map(|i| modes.omega_rad_s(i)));
                 }
             }
             if seg_end == t_end {
