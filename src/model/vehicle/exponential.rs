@@ -399,3 +399,37 @@ pub fn step(
     st.push_history(x, fx, h);
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A re-solution always ends the history; it marks L stale only once a frequency has moved
+    /// by more than REFRESH_OMEGA_REL from the ones L was last refreshed for (also for a
+    /// changed count or a NaN), and then takes the new frequencies as the reference.
+    #[test]
+    fn analytic_mode_resolution_refreshes_l_past_the_threshold() {
+        let mut st = EtdState {
+            omega_ref: vec![18.0, 46.0, 91.0],
+            x_prev: vec![1.0],
+            f_prev: vec![1.0],
+            ..Default::default()
+        };
+        let small = [18.0 * (1.0 + 0.5 * REFRESH_OMEGA_REL), 46.0, 91.0];
+        st.modes_resolved(small.iter().copied());
+        assert!(!st.stale && !st.has_history());
+        assert_eq!(st.omega_ref, [18.0, 46.0, 91.0]);
+        let large = [18.0, 46.0, 91.0 * (1.0 - 1.5 * REFRESH_OMEGA_REL)];
+        st.modes_resolved(large.iter().copied());
+        assert!(st.stale);
+        assert_eq!(st.omega_ref, large);
+        for moved in [vec![18.0, 46.0], vec![f64::NAN, 46.0, 91.0]] {
+            let mut st = EtdState {
+                omega_ref: vec![18.0, 46.0, 91.0],
+                ..Default::default()
+            };
+            st.modes_resolved(moved.iter().copied());
+            assert!(st.stale);
+        }
+    }
+}
