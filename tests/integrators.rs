@@ -16,10 +16,10 @@ const STEPS: usize = 2000;
 const DOUBLET: [(usize, f64); 3] = [(200, 1.0), (300, -1.0), (400, 0.0)];
 
 /// The third mode no worse than RK4 at 0.01 s (issue 11: 1.3e-2 of its excursion; measured
-/// 2.0e-4 with the exponential integrator, 3.4e-2 with RK4 on this vehicle).
+/// 4.1e-4 with the exponential integrator, 3.4e-2 with RK4 on this vehicle).
 const MODE3_TARGET: f64 = 1.3e-2;
 /// The rigid-body states within 3e-5 of their excursions (issue 11; RK4 at 0.01 s: 3.0e-5 on
-/// pitch rate; the exponential integrator, measured: 3.5e-7 (h) to 2.5e-6 (Q)).
+/// pitch rate; the exponential integrator, measured: 2.3e-7 (h) to 2.2e-6 (Q)).
 const RIGID_TARGET: f64 = 3e-5;
 
 /// Every how many communication points the dynamic-propulsion reference is recorded.
@@ -147,7 +147,7 @@ fn ref_exponential_integrator_meets_the_accuracy_targets() {
 
 /// The same targets with an input that changes at every communication point (the doublet plus
 /// [`every_step`]): the exponential integrator moves its history onto each new input instead
-/// of restarting (measured: rigid body 9e-7 (alpha) to 2.5e-6 (h), eta_3 2.1e-4 of the
+/// of restarting (measured: rigid body 6e-7 (alpha) to 2.4e-6 (h), eta_3 4.0e-4 of the
 /// excursions; RK4: 2.6e-5 (Q), 3.3e-2).
 #[test]
 #[ignore = "slow: 40 000 reference RK4 steps; run with cargo test --release -- --ignored"]
@@ -177,8 +177,8 @@ fn dynamic_reference() -> Vec<Row> {
 
 /// `dynamic_propulsion = true` at the default 0.01 s step: RK4 there stops at 0.03 s (the duct's
 /// millisecond dynamics are beyond its stability limit); the exponential integrator meets the
-/// issue-11 accuracy rule against RK4 at 1e-5 s (measured: rigid body 1.7e-7 (h) to 2.0e-6 (Q),
-/// eta_3 3.5e-4 of the excursions).
+/// issue-11 accuracy rule against RK4 at 1e-5 s (measured: rigid body 2.3e-7 (h) to 2.0e-6 (Q),
+/// eta_3 4.3e-4 of the excursions).
 #[test]
 #[ignore = "release: 20 s of the default experiment; run with cargo test --release -- --ignored"]
 fn ref_dynamic_propulsion_at_the_default_step() {
