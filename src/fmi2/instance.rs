@@ -12,7 +12,9 @@ use super::variables::{self as vars, Causality, VarInfo};
 use crate::model::vehicle::options::MAX_SUBSTEPS_PER_STEP;
 use crate::model::vehicle::{EventLevel, Inputs, Simulation};
 use fmi2_export::logger::Logger;
+use fmi2_export::model::Model;
 use fmi2_export::types::fmi2Status::{self, *};
+use fmi2_export::{resources, uri};
 use std::ffi::CString;
 use std::path::PathBuf;
 
@@ -127,45 +129,6 @@ impl Instance {
         }
     }
 
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
-        match self.logger.set_debug_logging(on, categories) {
-            Ok(()) => fmi2OK,
-            Err(e) => self.err(&e),
-        }
-    }
-
-    pub fn setup_experiment(&mut self, tol: Option<f64>, start: f64, stop: Option<f64>) -> Status {
-        if !start.is_finite() {
-            return self.err(&format!(
-                "fmi2SetupExperiment: startTime {start} is not finite"
-            ));
-        }
-        if let Some(t) = tol {
-            if !(t.is_finite() && t > 0.0) {
-                return self.err(&format!(
-                    "fmi2SetupExperiment: tolerance {t} must be positive"
-                ));
-            }
-        }
-        if let Some(s) = stop {
-            if s.is_nan() || s < start {
-                return self.err(&format!(
-                    "fmi2SetupExperiment: stopTime {s} before startTime {start}"
-                ));
-            }
-        }
-        self.start_time = start;
-        self.time = start;
-        self.stop_time = stop.filter(|s| s.is_finite());
-        fmi2OK
-    }
-
-    pub fn enter_initialization_mode(&mut self) -> Status {
-        self.mode = Mode::InitializationMode;
-        self.dirty = true;
-        fmi2OK
-    }
-
     /// Builds (or rebuilds, after parameter changes) the simulation: configuration, trim,
     /// initial outputs. Called on exit from initialization and when outputs are read during it.
     fn build(&mut self) -> Status {
@@ -248,36 +211,6 @@ impl Instance {
         }
     }
 
-    pub fn exit_initialization_mode(&mut self) -> Status {
-        if self.dirty || self.sim.is_none() {
-            let s = self.build();
-            if s != fmi2OK {
-                return s;
-            }
-        }
-        self.mode = Mode::StepComplete;
-        fmi2OK
-    }
-
-    pub fn terminate(&mut self) -> Status {
-        self.mode = Mode::Terminated;
-        fmi2OK
-    }
-
-    pub fn reset(&mut self) -> Status {
-        self.values = Values::start();
-        self.sim = None;
-        self.dirty = true;
-        self.changed_inputs = 0;
-        self.start_time = 0.0;
-        self.stop_time = None;
-        self.time = 0.0;
-        self.terminated_flag = false;
-        self.last_status = fmi2OK;
-        self.mode = Mode::Instantiated;
-        fmi2OK
-    }
-
     // ---- get / set ----
 
     fn check_vrs(&self, func: &str, vrs: &[u32], table: &[VarInfo]) -> Result<(), Status> {
@@ -357,47 +290,6 @@ impl Instance {
         fmi2OK
     }
 
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
-        self.get_values(
-            "fmi2GetReal",
-            (&vars::REAL_VARS, &vars::REAL_FEEDTHROUGH),
-            vrs,
-            out,
-            |v, i| v.reals[i],
-        )
-    }
-
-    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        self.get_values(
-            "fmi2GetInteger",
-            (&vars::INTEGER_VARS, &vars::INTEGER_FEEDTHROUGH),
-            vrs,
-            out,
-            |v, i| v.integers[i],
-        )
-    }
-
-    /// Booleans as fmi2Boolean (C int, 0 or 1).
-    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        self.get_values(
-            "fmi2GetBoolean",
-            (&vars::BOOLEAN_VARS, &vars::BOOLEAN_FEEDTHROUGH),
-            vrs,
-            out,
-            |v, i| i32::from(v.booleans[i]),
-        )
-    }
-
-    /// Returns pointers valid until the next call on this instance.
-    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<*const libc::c_char>, Status> {
-        self.check_vrs("fmi2GetString", vrs, &vars::STRING_VARS)?;
-        self.string_cache = vrs
-            .iter()
-            .map(|&vr| fmi2_export::logger::to_cstring(&self.values.strings[vr as usize]))
-            .collect();
-        Ok(self.string_cache.iter().map(|c| c.as_ptr()).collect())
-    }
-
     fn after_set(&mut self, tunable_only: bool) {
         if matches!(self.mode, Mode::Instantiated | Mode::InitializationMode) {
             self.dirty = true;
@@ -451,281 +343,11 @@ impl Instance {
         vars::INPUT_REAL_VRS.map(|vr| self.values.reals[vr].to_bits())
     }
 
-    pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Status {
-        let before = self.input_bits();
-        let s = self.set_values(
-            "fmi2SetReal",
-            &vars::REAL_VARS,
-            vrs,
-            vals,
-            |v| v.is_finite(),
-            |v| &mut v.reals,
-        );
-        for (k, (now, then)) in self.input_bits().iter().zip(before).enumerate() {
-            if *now != then {
-                self.changed_inputs |= 1 << k;
-            }
-        }
-        s
-    }
-
-    pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> Status {
-        self.set_values(
-            "fmi2SetInteger",
-            &vars::INTEGER_VARS,
-            vrs,
-            vals,
-            |_| true,
-            |v| &mut v.integers,
-        )
-    }
-
-    pub fn set_boolean(&mut self, vrs: &[u32], vals: &[bool]) -> Status {
-        self.set_values(
-            "fmi2SetBoolean",
-            &vars::BOOLEAN_VARS,
-            vrs,
-            vals,
-            |_| true,
-            |v| &mut v.booleans,
-        )
-    }
-
-    pub fn set_string(&mut self, vrs: &[u32], vals: &[String]) -> Status {
-        self.set_values(
-            "fmi2SetString",
-            &vars::STRING_VARS,
-            vrs,
-            vals,
-            |_| true,
-            |v| &mut v.strings,
-        )
-    }
-
     // ---- partial derivatives ----
-
-    /// fmi2GetDirectionalDerivative (see [`super::directional`]): `dv_unknown = (dh/du)
-    /// dv_known` at the current state and inputs, by central differences along the direction.
-    /// Pairs the ModelStructure declares independent give exactly 0. At a saturation limit the
-    /// derivative does not exist; the FMU then returns the mean of the two one-sided slopes with
-    /// fmi2Warning.
-    pub fn directional_derivative(
-        &mut self,
-        unknowns: &[u32],
-        knowns: &[u32],
-        dv_known: &[f64],
-        dv_unknown: &mut [f64],
-    ) -> Status {
-        const FUNC: &str = "fmi2GetDirectionalDerivative";
-        let idx = match super::directional::check(unknowns, knowns, dv_known) {
-            Ok(i) => i,
-            Err(e) => return self.err(&format!("{FUNC}: {e}")),
-        };
-        let s = self.ensure_outputs();
-        if s != fmi2OK {
-            return s;
-        }
-        let direction: u64 = idx
-            .iter()
-            .zip(dv_known)
-            .filter(|(_, dv)| **dv != 0.0)
-            .fold(0, |m, (&k, _)| m | 1 << k);
-        dv_unknown.fill(0.0);
-        if direction == 0 {
-            return fmi2OK;
-        }
-        let h = super::directional::step(&idx, dv_known);
-        let base = self.inputs();
-        let at = |sign: f64| {
-            let mut reals = self.values.reals.clone();
-            for (&vr, dv) in knowns.iter().zip(dv_known) {
-                reals[vr as usize] += sign * h * dv;
-            }
-            vars::inputs_from(&reals)
-        };
-        let (plus, minus) = (at(1.0), at(-1.0));
-        let Some(sim) = &mut self.sim else {
-            return self.err(&format!("{FUNC}: the simulation was not initialized"));
-        };
-        let r = sim.outputs_with(&base).and_then(|(_, f0)| {
-            let (p, fp) = sim.outputs_with(&plus)?;
-            let (m, fm) = sim.outputs_with(&minus)?;
-            Ok((p, m, f0 != fp || f0 != fm))
-        });
-        let (p, m, kink) = match r {
-            Ok(x) => x,
-            Err(e) => return self.err(&format!("{FUNC}: {e}")),
-        };
-        let (mut rp, mut rm) = (self.values.reals.clone(), self.values.reals.clone());
-        let (mut ip, mut bp) = (self.values.integers.clone(), self.values.booleans.clone());
-        vars::write_outputs(&p, &mut rp, &mut ip, &mut bp);
-        vars::write_outputs(&m, &mut rm, &mut ip, &mut bp);
-        for (d, &vr) in dv_unknown.iter_mut().zip(unknowns) {
-            let vr = vr as usize;
-            if vars::REAL_FEEDTHROUGH[vr] & direction != 0 {
-                *d = (rp[vr] - rm[vr]) / (2.0 * h);
-            }
-        }
-        if kink {
-            self.logger.warning(&format!(
-                "{FUNC}: a saturation limit lies within the finite-difference step: the \
-                 derivative does not exist there; returned the mean of the one-sided slopes"
-            ));
-            return fmi2Warning;
-        }
-        fmi2OK
-    }
 
     // ---- stepping ----
 
-    pub fn do_step(&mut self, t_c: f64, h: f64) -> Status {
-        if !t_c.is_finite() || !h.is_finite() {
-            return self.err(&format!(
-                "fmi2DoStep: communication point {t_c} or step {h} is not finite"
-            ));
-        }
-        if h <= 0.0 {
-            return self.err(&format!(
-                "fmi2DoStep: communicationStepSize must be > 0, got {h}"
-            ));
-        }
-        let tol = TIME_MATCH_REL_TOL * self.time.abs().max(1.0);
-        if (t_c - self.time).abs() > tol {
-            return self.err(&format!(
-                "fmi2DoStep: currentCommunicationPoint {t_c} does not match the FMU time {}",
-                self.time
-            ));
-        }
-        if let Some(stop) = self.stop_time {
-            if t_c + h > stop + tol {
-                return self.err(&format!(
-                    "fmi2DoStep: step to {} passes stopTime {stop}",
-                    t_c + h
-                ));
-            }
-        }
-        let inputs = self.inputs();
-        let Some(sim) = &mut self.sim else {
-            return self.err("fmi2DoStep: the simulation was not initialized");
-        };
-        if h > sim.max_communication_step_s() {
-            let max = sim.max_communication_step_s();
-            return self.err(&format!(
-                "fmi2DoStep: communicationStepSize {h} s exceeds the {max} s one call may \
-                 integrate ({MAX_SUBSTEPS_PER_STEP:e} sub-steps of integrator_step or slow-model updates); use several calls"
-            ));
-        }
-        let mut result = sim.do_step(t_c, h, &inputs);
-        self.changed_inputs = 0;
-        self.reals_before.clone_from(&self.values.reals);
-        self.flush_events();
-        self.copy_outputs();
-        if let (Ok(()), Some(name)) = (&result, Self::non_finite_real(&self.values.reals)) {
-            // The outputs stay those of t_c, the last time they were all finite.
-            self.values.reals.clone_from(&self.reals_before);
-            result = Err(crate::model::vehicle::StepFailure {
-                t_last_good_s: t_c,
-                error: crate::model::error::ModelError::Envelope(format!(
-                    "output {name} became non-finite"
-                )),
-            });
-        }
-        match result {
-            Ok(()) => {
-                self.time = t_c + h;
-                self.last_status = fmi2OK;
-                fmi2OK
-            }
-            Err(f) => {
-                self.time = f.t_last_good_s;
-                self.terminated_flag = true;
-                self.mode = Mode::StepFailed;
-                self.last_status = fmi2Discard;
-                self.logger.log(
-                    fmi2Discard,
-                    "logStatusError",
-                    &format!(
-                        "fmi2DoStep stopped at t = {} s: {}; the simulation cannot continue \
-                         (fmi2Terminated is true)",
-                        f.t_last_good_s, f.error
-                    ),
-                );
-                fmi2Discard
-            }
-        }
-    }
-
-    pub fn status(&self, kind: i32) -> Result<Status, Status> {
-        match kind {
-            0 => Ok(self.last_status),
-            _ => Err(self.err(&format!(
-                "fmi2GetStatus: status kind {kind} has no fmi2Status value"
-            ))),
-        }
-    }
-
-    pub fn real_status(&self, kind: i32) -> Result<f64, Status> {
-        match kind {
-            2 => Ok(self.time),
-            _ => Err(self.err(&format!(
-                "fmi2GetRealStatus: status kind {kind} has no Real value"
-            ))),
-        }
-    }
-
-    pub fn integer_status(&self, kind: i32) -> Result<i32, Status> {
-        Err(self.err(&format!(
-            "fmi2GetIntegerStatus: status kind {kind} has no Integer value"
-        )))
-    }
-
-    pub fn boolean_status(&self, kind: i32) -> Result<bool, Status> {
-        match kind {
-            3 => Ok(self.terminated_flag),
-            _ => Err(self.err(&format!(
-                "fmi2GetBooleanStatus: status kind {kind} has no Boolean value"
-            ))),
-        }
-    }
-
-    pub fn string_status(&self, kind: i32) -> Result<*const libc::c_char, Status> {
-        match kind {
-            1 => Ok(c"no asynchronous step is pending (this FMU steps synchronously)".as_ptr()),
-            _ => Err(self.err(&format!(
-                "fmi2GetStringStatus: status kind {kind} has no String value"
-            ))),
-        }
-    }
-
     // ---- FMU state ----
-
-    /// Serializes everything a later restore needs: mode, times, values, simulation state
-    /// (the byte layout is `state_io`'s).
-    pub fn save_state(&self) -> Result<Vec<u8>, String> {
-        let fields = InstanceFields {
-            mode: self.mode as u64,
-            start_time: self.start_time,
-            stop_time: self.stop_time.unwrap_or(f64::INFINITY),
-            time: self.time,
-            flags: self.terminated_flag as u64
-                | (self.dirty as u64) << 1
-                | self.changed_inputs << FLAG_CHANGED_INPUTS_SHIFT,
-            last_status: self.last_status as u64,
-            reals: self.values.reals.clone(),
-            integers: self.values.integers.clone(),
-            booleans: self.values.booleans.clone(),
-            strings: self.values.strings.clone(),
-        };
-        state_io::encode(&fields, self.sim.as_ref(), vars::GUID)
-    }
-
-    /// Restores a state saved by [`Instance::save_state`]; on any error the instance is unchanged.
-    pub fn restore_state(&mut self, bytes: &[u8]) -> Status {
-        match self.parse_state(bytes) {
-            Ok(()) => fmi2OK,
-            Err(e) => self.err(&format!("FMU state rejected: {e}")),
-        }
-    }
 
     fn parse_state(&mut self, bytes: &[u8]) -> Result<(), String> {
         let counts = [
@@ -805,5 +427,425 @@ impl Instance {
         self.values = values;
         self.sim = sim;
         Ok(())
+    }
+}
+
+impl Model for Instance {
+    const GUID: &'static str = vars::GUID;
+    const LOG_CATEGORIES: &'static [&'static str] = &vars::LOG_CATEGORIES;
+    /// The resources directory (None: none given) and the vehicle configuration's text and
+    /// parsed document.
+    type Setup = (Option<PathBuf>, String, serde_json::Value);
+
+    /// Reads the vehicle configuration: `resources/<vehicle_config>` (checked by parsing it),
+    /// or the one built into the library when no resource location is given.
+    fn prepare(resources: Option<&str>, logger: &Logger) -> Result<Self::Setup, String> {
+        let config_name = vars::STRING_START[vars::string::VEHICLE_CONFIG];
+        match resources {
+            None => {
+                logger.event(
+                    "no resource location given: using the vehicle configuration built into the library",
+                );
+                let text = crate::model::config::DEFAULT_VEHICLE_JSON;
+                let doc = crate::model::config::parse(text).map_err(|e| e.to_string())?;
+                Ok((None, text.to_string(), doc))
+            }
+            Some(loc) => {
+                let dir = uri::resource_dir(loc)?;
+                let text = resources::read_text(&dir, config_name)?;
+                let doc = crate::model::config::parse(&text)
+                    .map_err(|e| format!("{}: {e}", dir.join(config_name).display()))?;
+                Ok((Some(dir), text, doc))
+            }
+        }
+    }
+
+    fn new(logger: Logger, (dir, config, doc): Self::Setup) -> Self {
+        Instance::new(logger, dir, config, doc)
+    }
+
+    /// The envelope only (format, GUID, checksum): the contents are checked when restored.
+    fn check_state(bytes: &[u8]) -> Result<(), String> {
+        state_io::open(bytes, vars::GUID).map(|_| ())
+    }
+
+    fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
+        match self.logger.set_debug_logging(on, categories) {
+            Ok(()) => fmi2OK,
+            Err(e) => self.err(&e),
+        }
+    }
+
+    fn setup_experiment(&mut self, tol: Option<f64>, start: f64, stop: Option<f64>) -> Status {
+        if !start.is_finite() {
+            return self.err(&format!(
+                "fmi2SetupExperiment: startTime {start} is not finite"
+            ));
+        }
+        if let Some(t) = tol {
+            if !(t.is_finite() && t > 0.0) {
+                return self.err(&format!(
+                    "fmi2SetupExperiment: tolerance {t} must be positive"
+                ));
+            }
+        }
+        if let Some(s) = stop {
+            if s.is_nan() || s < start {
+                return self.err(&format!(
+                    "fmi2SetupExperiment: stopTime {s} before startTime {start}"
+                ));
+            }
+        }
+        self.start_time = start;
+        self.time = start;
+        self.stop_time = stop.filter(|s| s.is_finite());
+        fmi2OK
+    }
+
+    fn enter_initialization_mode(&mut self) -> Status {
+        self.mode = Mode::InitializationMode;
+        self.dirty = true;
+        fmi2OK
+    }
+
+    fn exit_initialization_mode(&mut self) -> Status {
+        if self.dirty || self.sim.is_none() {
+            let s = self.build();
+            if s != fmi2OK {
+                return s;
+            }
+        }
+        self.mode = Mode::StepComplete;
+        fmi2OK
+    }
+
+    fn terminate(&mut self) -> Status {
+        self.mode = Mode::Terminated;
+        fmi2OK
+    }
+
+    fn reset(&mut self) -> Status {
+        self.values = Values::start();
+        self.sim = None;
+        self.dirty = true;
+        self.changed_inputs = 0;
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.time = 0.0;
+        self.terminated_flag = false;
+        self.last_status = fmi2OK;
+        self.mode = Mode::Instantiated;
+        fmi2OK
+    }
+
+    fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
+        self.get_values(
+            "fmi2GetReal",
+            (&vars::REAL_VARS, &vars::REAL_FEEDTHROUGH),
+            vrs,
+            out,
+            |v, i| v.reals[i],
+        )
+    }
+
+    fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        self.get_values(
+            "fmi2GetInteger",
+            (&vars::INTEGER_VARS, &vars::INTEGER_FEEDTHROUGH),
+            vrs,
+            out,
+            |v, i| v.integers[i],
+        )
+    }
+
+    /// Booleans as fmi2Boolean (C int, 0 or 1).
+    fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        self.get_values(
+            "fmi2GetBoolean",
+            (&vars::BOOLEAN_VARS, &vars::BOOLEAN_FEEDTHROUGH),
+            vrs,
+            out,
+            |v, i| i32::from(v.booleans[i]),
+        )
+    }
+
+    /// Returns pointers valid until the next call on this instance.
+    fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<*const libc::c_char>, Status> {
+        self.check_vrs("fmi2GetString", vrs, &vars::STRING_VARS)?;
+        self.string_cache = vrs
+            .iter()
+            .map(|&vr| fmi2_export::logger::to_cstring(&self.values.strings[vr as usize]))
+            .collect();
+        Ok(self.string_cache.iter().map(|c| c.as_ptr()).collect())
+    }
+
+    fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Status {
+        let before = self.input_bits();
+        let s = self.set_values(
+            "fmi2SetReal",
+            &vars::REAL_VARS,
+            vrs,
+            vals,
+            |v| v.is_finite(),
+            |v| &mut v.reals,
+        );
+        for (k, (now, then)) in self.input_bits().iter().zip(before).enumerate() {
+            if *now != then {
+                self.changed_inputs |= 1 << k;
+            }
+        }
+        s
+    }
+
+    fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> Status {
+        self.set_values(
+            "fmi2SetInteger",
+            &vars::INTEGER_VARS,
+            vrs,
+            vals,
+            |_| true,
+            |v| &mut v.integers,
+        )
+    }
+
+    fn set_boolean(&mut self, vrs: &[u32], vals: &[bool]) -> Status {
+        self.set_values(
+            "fmi2SetBoolean",
+            &vars::BOOLEAN_VARS,
+            vrs,
+            vals,
+            |_| true,
+            |v| &mut v.booleans,
+        )
+    }
+
+    fn set_string(&mut self, vrs: &[u32], vals: &[String]) -> Status {
+        self.set_values(
+            "fmi2SetString",
+            &vars::STRING_VARS,
+            vrs,
+            vals,
+            |_| true,
+            |v| &mut v.strings,
+        )
+    }
+
+    /// fmi2GetDirectionalDerivative (see [`super::directional`]): `dv_unknown = (dh/du)
+    /// dv_known` at the current state and inputs, by central differences along the direction.
+    /// Pairs the ModelStructure declares independent give exactly 0. At a saturation limit the
+    /// derivative does not exist; the FMU then returns the mean of the two one-sided slopes with
+    /// fmi2Warning.
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Status {
+        const FUNC: &str = "fmi2GetDirectionalDerivative";
+        let idx = match super::directional::check(unknowns, knowns, dv_known) {
+            Ok(i) => i,
+            Err(e) => return self.err(&format!("{FUNC}: {e}")),
+        };
+        let s = self.ensure_outputs();
+        if s != fmi2OK {
+            return s;
+        }
+        let direction: u64 = idx
+            .iter()
+            .zip(dv_known)
+            .filter(|(_, dv)| **dv != 0.0)
+            .fold(0, |m, (&k, _)| m | 1 << k);
+        dv_unknown.fill(0.0);
+        if direction == 0 {
+            return fmi2OK;
+        }
+        let h = super::directional::step(&idx, dv_known);
+        let base = self.inputs();
+        let at = |sign: f64| {
+            let mut reals = self.values.reals.clone();
+            for (&vr, dv) in knowns.iter().zip(dv_known) {
+                reals[vr as usize] += sign * h * dv;
+            }
+            vars::inputs_from(&reals)
+        };
+        let (plus, minus) = (at(1.0), at(-1.0));
+        let Some(sim) = &mut self.sim else {
+            return self.err(&format!("{FUNC}: the simulation was not initialized"));
+        };
+        let r = sim.outputs_with(&base).and_then(|(_, f0)| {
+            let (p, fp) = sim.outputs_with(&plus)?;
+            let (m, fm) = sim.outputs_with(&minus)?;
+            Ok((p, m, f0 != fp || f0 != fm))
+        });
+        let (p, m, kink) = match r {
+            Ok(x) => x,
+            Err(e) => return self.err(&format!("{FUNC}: {e}")),
+        };
+        let (mut rp, mut rm) = (self.values.reals.clone(), self.values.reals.clone());
+        let (mut ip, mut bp) = (self.values.integers.clone(), self.values.booleans.clone());
+        vars::write_outputs(&p, &mut rp, &mut ip, &mut bp);
+        vars::write_outputs(&m, &mut rm, &mut ip, &mut bp);
+        for (d, &vr) in dv_unknown.iter_mut().zip(unknowns) {
+            let vr = vr as usize;
+            if vars::REAL_FEEDTHROUGH[vr] & direction != 0 {
+                *d = (rp[vr] - rm[vr]) / (2.0 * h);
+            }
+        }
+        if kink {
+            self.logger.warning(&format!(
+                "{FUNC}: a saturation limit lies within the finite-difference step: the \
+                 derivative does not exist there; returned the mean of the one-sided slopes"
+            ));
+            return fmi2Warning;
+        }
+        fmi2OK
+    }
+
+    fn do_step(&mut self, t_c: f64, h: f64) -> Status {
+        if !t_c.is_finite() || !h.is_finite() {
+            return self.err(&format!(
+                "fmi2DoStep: communication point {t_c} or step {h} is not finite"
+            ));
+        }
+        if h <= 0.0 {
+            return self.err(&format!(
+                "fmi2DoStep: communicationStepSize must be > 0, got {h}"
+            ));
+        }
+        let tol = TIME_MATCH_REL_TOL * self.time.abs().max(1.0);
+        if (t_c - self.time).abs() > tol {
+            return self.err(&format!(
+                "fmi2DoStep: currentCommunicationPoint {t_c} does not match the FMU time {}",
+                self.time
+            ));
+        }
+        if let Some(stop) = self.stop_time {
+            if t_c + h > stop + tol {
+                return self.err(&format!(
+                    "fmi2DoStep: step to {} passes stopTime {stop}",
+                    t_c + h
+                ));
+            }
+        }
+        let inputs = self.inputs();
+        let Some(sim) = &mut self.sim else {
+            return self.err("fmi2DoStep: the simulation was not initialized");
+        };
+        if h > sim.max_communication_step_s() {
+            let max = sim.max_communication_step_s();
+            return self.err(&format!(
+                "fmi2DoStep: communicationStepSize {h} s exceeds the {max} s one call may \
+                 integrate ({MAX_SUBSTEPS_PER_STEP:e} sub-steps of integrator_step or slow-model updates); use several calls"
+            ));
+        }
+        let mut result = sim.do_step(t_c, h, &inputs);
+        self.changed_inputs = 0;
+        self.reals_before.clone_from(&self.values.reals);
+        self.flush_events();
+        self.copy_outputs();
+        if let (Ok(()), Some(name)) = (&result, Self::non_finite_real(&self.values.reals)) {
+            // The outputs stay those of t_c, the last time they were all finite.
+            self.values.reals.clone_from(&self.reals_before);
+            result = Err(crate::model::vehicle::StepFailure {
+                t_last_good_s: t_c,
+                error: crate::model::error::ModelError::Envelope(format!(
+                    "output {name} became non-finite"
+                )),
+            });
+        }
+        match result {
+            Ok(()) => {
+                self.time = t_c + h;
+                self.last_status = fmi2OK;
+                fmi2OK
+            }
+            Err(f) => {
+                self.time = f.t_last_good_s;
+                self.terminated_flag = true;
+                self.mode = Mode::StepFailed;
+                self.last_status = fmi2Discard;
+                self.logger.log(
+                    fmi2Discard,
+                    "logStatusError",
+                    &format!(
+                        "fmi2DoStep stopped at t = {} s: {}; the simulation cannot continue \
+                         (fmi2Terminated is true)",
+                        f.t_last_good_s, f.error
+                    ),
+                );
+                fmi2Discard
+            }
+        }
+    }
+
+    fn status(&self, kind: i32) -> Result<Status, Status> {
+        match kind {
+            0 => Ok(self.last_status),
+            _ => Err(self.err(&format!(
+                "fmi2GetStatus: status kind {kind} has no fmi2Status value"
+            ))),
+        }
+    }
+
+    fn real_status(&self, kind: i32) -> Result<f64, Status> {
+        match kind {
+            2 => Ok(self.time),
+            _ => Err(self.err(&format!(
+                "fmi2GetRealStatus: status kind {kind} has no Real value"
+            ))),
+        }
+    }
+
+    fn integer_status(&self, kind: i32) -> Result<i32, Status> {
+        Err(self.err(&format!(
+            "fmi2GetIntegerStatus: status kind {kind} has no Integer value"
+        )))
+    }
+
+    fn boolean_status(&self, kind: i32) -> Result<bool, Status> {
+        match kind {
+            3 => Ok(self.terminated_flag),
+            _ => Err(self.err(&format!(
+                "fmi2GetBooleanStatus: status kind {kind} has no Boolean value"
+            ))),
+        }
+    }
+
+    fn string_status(&self, kind: i32) -> Result<*const libc::c_char, Status> {
+        match kind {
+            1 => Ok(c"no asynchronous step is pending (this FMU steps synchronously)".as_ptr()),
+            _ => Err(self.err(&format!(
+                "fmi2GetStringStatus: status kind {kind} has no String value"
+            ))),
+        }
+    }
+
+    /// Serializes everything a later restore needs: mode, times, values, simulation state
+    /// (the byte layout is `state_io`'s).
+    fn save_state(&self) -> Result<Vec<u8>, String> {
+        let fields = InstanceFields {
+            mode: self.mode as u64,
+            start_time: self.start_time,
+            stop_time: self.stop_time.unwrap_or(f64::INFINITY),
+            time: self.time,
+            flags: self.terminated_flag as u64
+                | (self.dirty as u64) << 1
+                | self.changed_inputs << FLAG_CHANGED_INPUTS_SHIFT,
+            last_status: self.last_status as u64,
+            reals: self.values.reals.clone(),
+            integers: self.values.integers.clone(),
+            booleans: self.values.booleans.clone(),
+            strings: self.values.strings.clone(),
+        };
+        state_io::encode(&fields, self.sim.as_ref(), vars::GUID)
+    }
+
+    /// Restores a state saved by [`Model::save_state`]; on any error the instance is unchanged.
+    fn restore_state(&mut self, bytes: &[u8]) -> Status {
+        match self.parse_state(bytes) {
+            Ok(()) => fmi2OK,
+            Err(e) => self.err(&format!("FMU state rejected: {e}")),
+        }
     }
 }
