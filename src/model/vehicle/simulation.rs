@@ -427,12 +427,7 @@ impl Simulation {
     fn integrate(&mut self, t_b: f64, inputs: &Inputs) -> Result<(), StepFailure> {
         let values = inputs.values();
         let mut cached = self.ws.first_inputs.take() == Some(*inputs);
-        let held = &self.state.step_inputs;
-        if !held
-            .iter()
-            .map(|v| v.to_bits())
-            .eq(values.iter().map(|v| v.to_bits()))
-        {
+        if !same_bits(&self.state.step_inputs, &values) {
             // f jumps with the inputs. With f at the present state under the history's inputs
             // at hand, the history moves onto the new inputs (one evaluation, the step's first
             // stage, which a read of the outputs after the change may already have made);
@@ -590,24 +585,28 @@ impl Simulation {
         self.slow.modes = modes;
         self.slow.wall = st.models.wall(plant);
         self.state = st;
-        // f under the history's inputs, as the saved run had it at hand after its last step.
+        // f under the history's inputs, as the saved run had it at hand after its last step:
+        // the outputs' evaluation below when the inputs are still those, else its own.
         self.ws.held_valid = false;
-        if let Ok(u) = <&[f64; Inputs::COUNT]>::try_from(self.state.step_inputs.as_slice()) {
-            let held = Inputs::from_values(u);
+        let held = <&[f64; Inputs::COUNT]>::try_from(self.state.step_inputs.as_slice())
+            .ok()
+            .map(Inputs::from_values);
+        let inputs_held = same_bits(&self.state.step_inputs, &inputs.values());
+        if let Some(held) = held.filter(|_| !inputs_held) {
             let x = &self.state.fast.x;
             self.ws.held_dx.resize(x.len(), 0.0);
-            if rhs!(self, &held)
+            self.ws.held_valid = rhs!(self, &held)
                 .eval(x, &mut self.ws.held_dx, &mut self.ws.scratch)
-                .is_ok()
-            {
-                self.ws.held_valid = true;
-            }
+                .is_ok();
         }
         // The outputs at the restored state with the saved inputs. An evaluation that fails
         // there (inputs set beyond the envelope just before the save) does not make the state
         // invalid: the importer's values come from the saved state, and the next step reports
         // the failure as the original run would have.
-        let _ = self.update_outputs(inputs);
+        if self.update_outputs(inputs).is_ok() && inputs_held {
+            self.ws.held_dx.clone_from(&self.ws.first_dx);
+            self.ws.held_valid = true;
+        }
         Ok(())
     }
 
@@ -645,6 +644,14 @@ impl Simulation {
         self.ws.first_inputs = None;
         self.update_outputs(&Inputs::default())
     }
+}
+
+/// Whether `a` and `b` hold the same values to the bit (an input is the same only if it is
+/// bit for bit: a step's history must not outlive any change).
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.iter()
+        .map(|v| v.to_bits())
+        .eq(b.iter().map(|v| v.to_bits()))
 }
 
 /// Logs each saturation once per episode: the flags not warned about before get their message;
