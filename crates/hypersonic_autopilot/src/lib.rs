@@ -2,9 +2,9 @@
 //! the same code the vehicle runs with `sas_enabled = true`) as an FMI 2.0 Co-Simulation FMU, to
 //! close the loop around the vehicle FMU run with `sas_enabled = false`.
 //!
-//! * [`instance`]: the instance (safe Rust);
-//! * `ffi`: its `fmi2_export::model::Model` implementation, and the 34 C entry points of
-//!   `fmi2_export::export_fmi2!` (the only `unsafe`, in `fmi2_export`).
+//! * [`instance`]: the instance and its `fmi2_export::model::Model` implementation (safe Rust);
+//! * `ffi`: the 34 C entry points of `fmi2_export::export_fmi2!` over it (the only `unsafe`, in
+//!   `fmi2_export`).
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 

@@ -1,6 +1,7 @@
 use crate::instance::Instance;
 use crate::variables::{vr, GUID, REAL_START, REAL_VARS};
 use fmi2_export::logger::Logger;
+use fmi2_export::model::Model;
 use fmi2_export::types::fmi2Status::*;
 use fmi2_export::values::Causality;
 
@@ -41,7 +42,7 @@ fn regress_table_matches_xml() {
 
 fn instance() -> Instance {
     let mut i = Instance::new(Logger::none("t", crate::variables::LOG_CATEGORIES));
-    assert_eq!(i.setup_experiment(0.0, None), fmi2OK);
+    assert_eq!(i.setup_experiment(None, 0.0, None), fmi2OK);
     assert_eq!(i.enter_initialization_mode(), fmi2OK);
     assert_eq!(i.exit_initialization_mode(), fmi2OK);
     i
