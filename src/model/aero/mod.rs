@@ -285,11 +285,9 @@ impl Aero {
         };
         let g = &geometry;
         let exit_s = g.exit_station_m();
-        let rigid_panels = breaks
-            .windows(2)
-            .map(|w| {
-                let (s0, s1) = (w[0], w[1]);
-                let (sm, ds) = (0.5 * (s0 + s1), s1 - s0);
+        let rigid_panels = intervals(&breaks)
+            .map(|(s0, s1, sm)| {
+                let ds = s1 - s0;
                 let part = g.lower_part(sm);
                 let run = match part {
                     LowerPart::Forebody => (s0, s1),
@@ -326,7 +324,7 @@ impl Aero {
     /// The mid-stations (m) of the fuselage panels, nose to tail (one upper and one lower panel
     /// at each).
     pub fn panel_stations(&self) -> impl Iterator<Item = f64> + '_ {
-        self.breaks.windows(2).map(|w| 0.5 * (w[0] + w[1]))
+        intervals(&self.breaks).map(|(_, _, sm)| sm)
     }
 
     /// The fixed stations (m) at which every evaluation reads the beam: the panels'
@@ -336,10 +334,9 @@ impl Aero {
         let g = &self.geometry;
         let mut s = vec![g.forebody_m, g.elevator.hinge_s_m];
         s.extend(g.canard.map(|c| c.hinge_s_m));
-        for w in self.breaks.windows(2) {
-            let sm = 0.5 * (w[0] + w[1]);
+        for (s0, s1, sm) in intervals(&self.breaks) {
             s.push(sm);
-            s.extend(crate::model::structure::gauss_stations(sm, w[1] - w[0]));
+            s.extend(crate::model::structure::gauss_stations(sm, s1 - s0));
         }
         s
     }
@@ -403,13 +400,8 @@ impl Aero {
         let mut m = Marcher::new(*freestream, self.options.gamma, R_AIR);
         let mut shock = (1.0 / freestream.mach).asin();
         let mut sigma_last = g.tau_lower_rad;
-        for (i, w) in self
-            .breaks
-            .windows(2)
-            .take(self.options.panels_forebody)
-            .enumerate()
-        {
-            let sm = 0.5 * (w[0] + w[1]);
+        let forebody = intervals(&self.breaks).take(self.options.panels_forebody);
+        for (i, (_, _, sm)) in forebody.enumerate() {
             let beam = beam_at(deformation, sm)?;
             let sigma = g.tau_lower_rad + beam.slope;
             let theta = sigma + alpha_rad;
@@ -533,11 +525,9 @@ impl Aero {
         let mut prev_part = LowerPart::Forebody;
         // The lower forebody as `forebody_recorded` marched it, while the angles agree.
         let mut reuse = out.forebody_march.start == Some((fs, gamma));
-        for (i, (w, (rigid_upper, rigid_lower, part))) in
-            self.breaks.windows(2).zip(&self.rigid_panels).enumerate()
+        for (i, ((s0, s1, sm), (rigid_upper, rigid_lower, part))) in
+            intervals(&self.breaks).zip(&self.rigid_panels).enumerate()
         {
-            let (s0, s1) = (w[0], w[1]);
-            let sm = 0.5 * (s0 + s1);
             let ds = s1 - s0;
             let beam = beam_at(inp.deformation, sm)?;
             // upper surface, from the nose
@@ -719,6 +709,13 @@ impl Aero {
 fn shock_angle_of_jump(m1: f64, p2_p1: f64, gamma: f64) -> f64 {
     let mn2 = 1.0 + (p2_p1 - 1.0) * (gamma + 1.0) / (2.0 * gamma);
     (mn2.sqrt() / m1).min(1.0).asin()
+}
+
+/// Each station interval between `breaks` (m): its ends and its mid-station. The one place the
+/// mid-stations are computed: the tables of the beam and of the wall temperatures are looked
+/// up by them to the bit.
+fn intervals(breaks: &[f64]) -> impl Iterator<Item = (f64, f64, f64)> + '_ {
+    breaks.windows(2).map(|w| (w[0], w[1], 0.5 * (w[0] + w[1])))
 }
 
 fn push_edge(out: &mut AeroOutputs, p: &Panel, st: &FlowState, p_total: f64) {
