@@ -40,7 +40,7 @@ pub fn resolve(
     json: &str,
     load: &dyn Fn(&str) -> ModelResult<String>,
 ) -> ModelResult<serde_json::Value> {
-    resolve_layers(json, load, 0)
+    resolve_document(parse(json)?, load)
 }
 
 /// [`resolve`] of an already parsed document.
@@ -49,14 +49,6 @@ pub fn resolve_document(
     load: &dyn Fn(&str) -> ModelResult<String>,
 ) -> ModelResult<serde_json::Value> {
     resolve_doc(doc, load, 0)
-}
-
-fn resolve_layers(
-    json: &str,
-    load: &dyn Fn(&str) -> ModelResult<String>,
-    depth: usize,
-) -> ModelResult<serde_json::Value> {
-    resolve_doc(parse(json)?, load, depth)
 }
 
 fn resolve_doc(
@@ -78,7 +70,7 @@ fn resolve_doc(
             "more than {MAX_LAYERS} \"{BASE_KEY}\" layers (a cycle?) at \"{base}\""
         )));
     }
-    let mut merged = resolve_layers(&load(&base)?, load, depth + 1)?;
+    let mut merged = resolve_doc(parse(&load(&base)?)?, load, depth + 1)?;
     merge(&mut merged, doc);
     Ok(merged)
 }
