@@ -18,6 +18,13 @@ pub struct BeamPoint {
 pub trait BeamDeformation {
     /// Beam kinematics at station `s_m` (m aft of the nose, 0 <= s <= length).
     fn at(&self, s_m: f64) -> BeamPoint;
+
+    /// [`BeamDeformation::at`] at each of `stations_m`, into `out` (cleared first; no
+    /// allocation once it has grown). Implementations may do it in one pass.
+    fn at_each(&self, stations_m: &[f64], out: &mut Vec<BeamPoint>) {
+        out.clear();
+        out.extend(stations_m.iter().map(|&s| self.at(s)));
+    }
 }
 
 /// The undeformed (rigid) vehicle.

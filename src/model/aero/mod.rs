@@ -52,7 +52,7 @@ pub mod waves;
 use crate::model::boundary_layer::BoundaryLayerProps;
 use crate::model::config::section;
 use crate::model::constants::R_AIR;
-use crate::model::deformation::BeamDeformation;
+use crate::model::deformation::{BeamDeformation, BeamPoint};
 use crate::model::error::{require_finite, ModelError, ModelResult};
 use crate::model::flow::{FlowState, ForebodyFlow};
 use accumulators::{Means, Sums};
@@ -60,7 +60,7 @@ use control_surface::FaceMeans;
 pub use control_surface::{ElevatorRegime, Stream};
 pub use geometry::{Geometry, GeometryConfig, LowerPart, Plate};
 pub use options::{AeroOptions, ControlSurfaceInflow, NacelleInflow, PistonTheory, PistonVelocity};
-use panel::{beam_at, Panel, RigidPanel};
+use panel::{beam_at, beam_at_each, Panel, RigidPanel, SlopeTurn};
 pub use piston::{body_velocity, piston_pressure, RigidMotion};
 use waves::{plume, Marcher};
 
@@ -203,6 +203,8 @@ pub struct AeroOutputs {
     pub edges: Vec<SurfaceEdge>,
     /// The lower-forebody march of the last [`Aero::forebody_recorded`] into these outputs.
     pub forebody_march: ForebodyMarch,
+    /// The beam at the fuselage panels' mid-stations in the last evaluation (work space).
+    beam: Vec<BeamPoint>,
 }
 
 /// The lower-forebody march as [`Aero::forebody_recorded`] left it, panel by panel: what
@@ -214,6 +216,8 @@ pub struct ForebodyMarch {
     start: Option<(FlowState, f64)>,
     /// Surface angle to the freestream (rad) and the state behind each panel.
     panels: Vec<(f64, FlowState)>,
+    /// The beam at the lower-forebody panels' mid-stations (work space of the march).
+    beam: Vec<BeamPoint>,
 }
 
 /// Geometry and options of the aerodynamic model.
@@ -223,6 +227,8 @@ pub struct Aero {
     options: AeroOptions,
     /// Station breaks shared by the upper and the lower surface (m).
     breaks: Vec<f64>,
+    /// The mid-stations of the station intervals (m), nose to tail ([`intervals`]).
+    mid_stations: Vec<f64>,
     /// The rigid upper and lower panels of each station interval, and the lower part it lies in.
     rigid_panels: Vec<(RigidPanel, RigidPanel, LowerPart)>,
     /// [`friction::run_factor`] of each chordwise panel of the elevator and of the canard
@@ -306,10 +312,12 @@ impl Aero {
         let canard_runs = geometry
             .canard
             .map_or_else(Vec::new, |c| control_surface::run_factors(&c, n));
+        let mid_stations = intervals(&breaks).map(|(_, _, sm)| sm).collect();
         Ok(Aero {
             geometry,
             options,
             breaks,
+            mid_stations,
             rigid_panels,
             elevator_runs,
             canard_runs,
@@ -324,7 +332,7 @@ impl Aero {
     /// The mid-stations (m) of the fuselage panels, nose to tail (one upper and one lower panel
     /// at each).
     pub fn panel_stations(&self) -> impl Iterator<Item = f64> + '_ {
-        intervals(&self.breaks).map(|(_, _, sm)| sm)
+        self.mid_stations.iter().copied()
     }
 
     /// The fixed stations (m) at which every evaluation reads the beam: the panels'
@@ -356,7 +364,8 @@ impl Aero {
         UniformWall(self.options.default_wall_k)
     }
 
-    /// Lower-forebody flow and bow-shock position for the inlet (see [`ForebodyFlow`]).
+    /// Lower-forebody flow and bow-shock position for the inlet (see [`ForebodyFlow`]); it
+    /// allocates its work space ([`Aero::forebody_recorded`] reuses one).
     ///
     /// The bow shock is the wave of the leading lower-forebody panel: its weak oblique-shock angle
     /// to the freestream, or the Mach angle when that panel expands the flow (alpha < -tau_1L).
@@ -368,7 +377,12 @@ impl Aero {
         alpha_rad: f64,
         deformation: &dyn BeamDeformation,
     ) -> ModelResult<ForebodyFlow> {
-        self.forebody_march(freestream, alpha_rad, deformation, None)
+        self.forebody_march(
+            freestream,
+            alpha_rad,
+            deformation,
+            &mut ForebodyMarch::default(),
+        )
     }
 
     /// [`Aero::forebody`], recording the march in `record` for a following
@@ -380,7 +394,7 @@ impl Aero {
         deformation: &dyn BeamDeformation,
         record: &mut ForebodyMarch,
     ) -> ModelResult<ForebodyFlow> {
-        self.forebody_march(freestream, alpha_rad, deformation, Some(record))
+        self.forebody_march(freestream, alpha_rad, deformation, record)
     }
 
     fn forebody_march(
@@ -388,21 +402,20 @@ impl Aero {
         freestream: &FlowState,
         alpha_rad: f64,
         deformation: &dyn BeamDeformation,
-        mut record: Option<&mut ForebodyMarch>,
+        record: &mut ForebodyMarch,
     ) -> ModelResult<ForebodyFlow> {
-        if let Some(r) = record.as_deref_mut() {
-            r.start = None;
-            r.panels.clear();
-        }
+        record.start = None;
+        record.panels.clear();
         check_freestream(freestream)?;
         require_finite(alpha_rad, "angle of attack")?;
         let g = &self.geometry;
         let mut m = Marcher::new(*freestream, self.options.gamma, R_AIR);
         let mut shock = (1.0 / freestream.mach).asin();
         let mut sigma_last = g.tau_lower_rad;
-        let forebody = intervals(&self.breaks).take(self.options.panels_forebody);
-        for (i, (_, _, sm)) in forebody.enumerate() {
-            let beam = beam_at(deformation, sm)?;
+        let stations = &self.mid_stations[..self.options.panels_forebody];
+        beam_at_each(deformation, stations, &mut record.beam)?;
+        for i in 0..stations.len() {
+            let beam = record.beam[i];
             let sigma = g.tau_lower_rad + beam.slope;
             let theta = sigma + alpha_rad;
             m.turn_to(theta)?;
@@ -410,14 +423,10 @@ impl Aero {
                 let p2_p1 = m.state.p_pa / freestream.p_pa;
                 shock = shock_angle_of_jump(freestream.mach, p2_p1, self.options.gamma);
             }
-            if let Some(r) = record.as_deref_mut() {
-                r.panels.push((theta, m.state));
-            }
+            record.panels.push((theta, m.state));
             sigma_last = sigma;
         }
-        if let Some(r) = record {
-            r.start = Some((*freestream, self.options.gamma));
-        }
+        record.start = Some((*freestream, self.options.gamma));
         let lip = beam_at(deformation, g.forebody_m)?;
         let lip_s = g.forebody_m;
         let lip_z = g.z_inlet_m() + g.inlet_height_m + lip.w_m;
@@ -525,13 +534,15 @@ impl Aero {
         let mut prev_part = LowerPart::Forebody;
         // The lower forebody as `forebody_recorded` marched it, while the angles agree.
         let mut reuse = out.forebody_march.start == Some((fs, gamma));
+        beam_at_each(inp.deformation, &self.mid_stations, &mut out.beam)?;
         for (i, ((s0, s1, sm), (rigid_upper, rigid_lower, part))) in
             intervals(&self.breaks).zip(&self.rigid_panels).enumerate()
         {
             let ds = s1 - s0;
-            let beam = beam_at(inp.deformation, sm)?;
+            let beam = out.beam[i];
+            let turn = SlopeTurn::new(beam.slope);
             // upper surface, from the nose
-            let pu = Panel::fuselage(true, i, sm, rigid_upper, &beam);
+            let pu = Panel::fuselage(true, i, sm, rigid_upper, &beam, &turn);
             upper.turn_to(pu.theta(alpha))?;
             let fu = self.panel_force(ctx, &pu, &upper.state)?;
             sums.add(&fu, (pu.s_m, pu.z_m), ctx.cg);
@@ -548,7 +559,7 @@ impl Aero {
                 LowerPart::Nacelle => &mut means.nacelle,
                 LowerPart::Aftbody => &mut means.aftbody,
             };
-            let pl = Panel::fuselage(false, i, sm, rigid_lower, &beam);
+            let pl = Panel::fuselage(false, i, sm, rigid_lower, &beam, &turn);
             let state = match part {
                 LowerPart::Forebody | LowerPart::Nacelle => {
                     if part == LowerPart::Nacelle

@@ -61,16 +61,25 @@ impl RigidPanel {
 }
 
 impl Panel {
-    /// Fuselage panel `index` at mid-station `sm` of the rigid panel `r`, deformed by `beam`.
-    /// The skin is inextensible: the panel keeps its rigid length and turns by the beam slope.
-    pub fn fuselage(upper: bool, index: usize, sm: f64, r: &RigidPanel, beam: &BeamPoint) -> Panel {
+    /// Fuselage panel `index` at mid-station `sm` of the rigid panel `r`, deformed by `beam`
+    /// (`turn`: the turn by its slope, [`SlopeTurn::new`]`(beam.slope)`, shared by the upper
+    /// and lower panel of the station). The skin is inextensible: the panel keeps its rigid
+    /// length and turns by the beam slope.
+    pub fn fuselage(
+        upper: bool,
+        index: usize,
+        sm: f64,
+        r: &RigidPanel,
+        beam: &BeamPoint,
+        turn: &SlopeTurn,
+    ) -> Panel {
         Panel {
             index: Some(index),
             s_m: sm,
             z_m: r.rigid.0 + beam.w_m,
             len_m: r.len_m,
             sigma: r.rigid.1 + beam.slope,
-            sin_cos: sin_cos_turned(r.rigid_sin_cos, r.rigid.1, beam.slope),
+            sin_cos: turn.apply(r.rigid_sin_cos, r.rigid.1),
             upper,
             w_dot: beam.w_dot_m_s,
             run0_m: r.run.0,
@@ -149,35 +158,73 @@ impl Aero {
     }
 }
 
-/// Largest turn `delta` (rad) for which [`sin_cos_turned`] uses the series (beam slopes reach
+/// Largest turn `delta` (rad) for which [`SlopeTurn`] uses the series (beam slopes reach
 /// a few hundredths of a radian): the first neglected terms, delta^11/11! against delta and
 /// delta^12/12! against 1, are then below 2.6e-18 and 2.1e-21 relative (below round-off).
 const SMALL_TURN_SERIES_MAX: f64 = 0.1;
 
-/// (sin, cos) of `base + delta` from `base_sin_cos` = (sin, cos) of `base`, by the angle-sum
-/// formulas with the Taylor series of sin and cos of `delta` when `|delta|` is at most
-/// [`SMALL_TURN_SERIES_MAX`] (a panel turned by the beam slope), directly otherwise.
-pub(super) fn sin_cos_turned(base_sin_cos: (f64, f64), base: f64, delta: f64) -> (f64, f64) {
-    // NaN takes the direct form (and stays NaN).
-    if delta.is_nan() || delta.abs() > SMALL_TURN_SERIES_MAX {
-        return (base + delta).sin_cos();
+/// A turn by the angle `delta` (rad), for (sin, cos) of `base + delta` from (sin, cos) of
+/// `base` by the angle-sum formulas: sin and cos of `delta` by their Taylor series when
+/// `|delta|` is at most [`SMALL_TURN_SERIES_MAX`] (a panel turned by the beam slope), computed
+/// once for every panel that turns by it; the library's sin and cos of the sum otherwise.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct SlopeTurn {
+    delta: f64,
+    /// (sin, cos) of `delta` by the series, None beyond the series limit (or NaN).
+    series: Option<(f64, f64)>,
+}
+
+impl SlopeTurn {
+    pub fn new(delta: f64) -> SlopeTurn {
+        // NaN takes the direct form (and stays NaN).
+        let series = (delta.abs() <= SMALL_TURN_SERIES_MAX).then(|| {
+            let d2 = delta * delta;
+            // sin d = d (1 - d^2/(2 3) (1 - d^2/(4 5) (1 - d^2/(6 7) (1 - d^2/(8 9)))))
+            let sd = delta
+                * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0 * (1.0 - d2 / 72.0))));
+            // cos d = 1 - d^2/2 (1 - d^2/(3 4) (1 - d^2/(5 6) (1 - d^2/(7 8) (1 - d^2/(9 10)))))
+            let cd = 1.0
+                - 0.5
+                    * d2
+                    * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0 * (1.0 - d2 / 90.0))));
+            (sd, cd)
+        });
+        SlopeTurn { delta, series }
     }
-    let d2 = delta * delta;
-    // sin d = d (1 - d^2/(2 3) (1 - d^2/(4 5) (1 - d^2/(6 7) (1 - d^2/(8 9)))))
-    let sd = delta * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0 * (1.0 - d2 / 72.0))));
-    // cos d = 1 - d^2/2 (1 - d^2/(3 4) (1 - d^2/(5 6) (1 - d^2/(7 8) (1 - d^2/(9 10)))))
-    let cd = 1.0
-        - 0.5 * d2 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0 * (1.0 - d2 / 90.0))));
-    let (sb, cb) = base_sin_cos;
-    (sb * cd + cb * sd, cb * cd - sb * sd)
+
+    /// (sin, cos) of `base + delta` from `base_sin_cos` = (sin, cos) of `base`.
+    pub fn apply(&self, base_sin_cos: (f64, f64), base: f64) -> (f64, f64) {
+        match self.series {
+            Some((sd, cd)) => {
+                let (sb, cb) = base_sin_cos;
+                (sb * cd + cb * sd, cb * cd - sb * sd)
+            }
+            None => (base + self.delta).sin_cos(),
+        }
+    }
 }
 
 /// The beam at station `s_m`, checked finite.
 pub(super) fn beam_at(d: &dyn BeamDeformation, s_m: f64) -> ModelResult<BeamPoint> {
     let b = d.at(s_m);
+    check_beam(&b)?;
+    Ok(b)
+}
+
+/// The beam at each of `stations_m` into `out` ([`BeamDeformation::at_each`]), checked finite.
+pub(super) fn beam_at_each(
+    d: &dyn BeamDeformation,
+    stations_m: &[f64],
+    out: &mut Vec<BeamPoint>,
+) -> ModelResult<()> {
+    d.at_each(stations_m, out);
+    out.iter().try_for_each(check_beam)
+}
+
+fn check_beam(b: &BeamPoint) -> ModelResult<()> {
     // v * 0 is 0 for finite v and NaN otherwise: one test for the usual case.
     if b.w_m * 0.0 + b.slope * 0.0 + b.w_dot_m_s * 0.0 + b.slope_dot * 0.0 == 0.0 {
-        return Ok(b);
+        return Ok(());
     }
     for (v, what) in [
         (b.w_m, "beam deflection"),
@@ -187,7 +234,7 @@ pub(super) fn beam_at(d: &dyn BeamDeformation, s_m: f64) -> ModelResult<BeamPoin
     ] {
         require_finite(v, what)?;
     }
-    Ok(b)
+    Ok(())
 }
 
 #[cfg(test)]
@@ -198,7 +245,8 @@ mod tests {
     /// (analytic: the neglected Taylor terms are below 3e-18 relative at the series limit), and
     /// beyond the limit it is the library's value.
     #[test]
-    fn analytic_sin_cos_turned_matches_the_sum() {
+    fn analytic_slope_turn_matches_the_sum() {
+        let sin_cos_turned = |bsc, base, delta| SlopeTurn::new(delta).apply(bsc, base);
         // A few units in the last place of values of order one.
         const ROUND_OFF: f64 = 1e-15;
         for base in [-0.3, -0.05, 0.0, 0.0812, 0.4] {

@@ -642,37 +642,44 @@ impl<'a> ModalDeformation<'a> {
     }
 }
 
-impl BeamDeformation for ModalDeformation<'_> {
-    fn at(&self, s_m: f64) -> BeamPoint {
-        let modes = self.modes;
+impl ModalDeformation<'_> {
+    /// The modal sums at one station from the shape and slope of each mode there, `shape(i)`.
+    #[inline]
+    fn sum(&self, n: usize, shape: impl Fn(usize) -> [f64; 2]) -> BeamPoint {
         let mut p = BeamPoint::default();
-        let n = modes.count().min(self.eta.len()).min(self.eta_dot.len());
-        let (eta, eta_dot) = (&self.eta[..n], &self.eta_dot[..n]);
-        let mut add = |phi: f64, dphi: f64, e: f64, ed: f64| {
+        for (i, (e, ed)) in self.eta[..n].iter().zip(&self.eta_dot[..n]).enumerate() {
+            let [phi, dphi] = shape(i);
             p.w_m += phi * e;
             p.slope += dphi * e;
             p.w_dot_m_s += phi * ed;
             p.slope_dot += dphi * ed;
-        };
+        }
+        p
+    }
+
+    fn retained(&self) -> usize {
+        self.modes
+            .count()
+            .min(self.eta.len())
+            .min(self.eta_dot.len())
+    }
+}
+
+impl BeamDeformation for ModalDeformation<'_> {
+    fn at(&self, s_m: f64) -> BeamPoint {
+        let (modes, n) = (self.modes, self.retained());
         match modes.station(s_m, &self.hint) {
             Some(k) => {
-                for ((t, e), ed) in modes.tabulated(k).iter().zip(eta).zip(eta_dot) {
-                    add(t[0], t[1], *e, *ed);
-                }
+                let t = modes.tabulated(k);
+                self.sum(n, |i| t[i])
             }
             None => {
                 let (v, _) = modes.located(s_m);
-                for (i, (e, ed)) in eta.iter().zip(eta_dot).enumerate() {
-                    add(
-                        modes.interp(i, v.k, &v.w, 0),
-                        modes.interp(i, v.k, &v.w, 1),
-                        *e,
-                        *ed,
-                    );
-                }
+                self.sum(n, |i| {
+                    [modes.interp(i, v.k, &v.w, 0), modes.interp(i, v.k, &v.w, 1)]
+                })
             }
         }
-        p
     }
 }
 
