@@ -681,6 +681,27 @@ impl BeamDeformation for ModalDeformation<'_> {
             }
         }
     }
+
+    /// One walk along the (sorted) station table for stations that go aft, as the
+    /// aerodynamics reads them; a station off the table, or behind the walk, takes
+    /// [`BeamDeformation::at`]. The same numbers as `at` at each station, to the bit.
+    fn at_each(&self, stations_m: &[f64], out: &mut Vec<BeamPoint>) {
+        out.clear();
+        let (modes, n) = (self.modes, self.retained());
+        let table = &modes.stations_m;
+        let mut k = 0;
+        for &s in stations_m {
+            while k < table.len() && table[k] < s {
+                k += 1;
+            }
+            out.push(if table.get(k) == Some(&s) {
+                let t = modes.tabulated(k);
+                self.sum(n, |i| t[i])
+            } else {
+                self.at(s)
+            });
+        }
+    }
 }
 
 #[cfg(test)]
