@@ -139,11 +139,7 @@ fn evaluation_cost_with_modes_s(modes: usize, x3: &[f64], ctl: &Controls) -> f64
     doc["structure"]["retained_modes"] = serde_json::json!(modes);
     let plant = Plant::from_config(&doc).expect("plant");
     let models = SlowModels::new(&plant, 300.0, x3[Layout::FUEL], 0.0);
-    let mut slow = SlowState {
-        modes: Default::default(),
-        wall: models.wall(&plant),
-        resolve: Default::default(),
-    };
+    let mut slow = SlowState::new(models.wall(&plant));
     models
         .solve_modes_in_force(&plant, &mut slow, false)
         .expect("modes");

@@ -414,3 +414,53 @@ fn analytic_out_of_range_inputs_saturate_with_a_warning() {
         "a held saturation is logged once"
     );
 }
+
+/// An evaluation after one at the same state that differs only in the elevator or canard takes
+/// the fuselage, engine and forebody from the first (only the plates and the equations of
+/// motion are evaluated again): the derivative has the bits of a full evaluation, and a change
+/// of another input (equivalence ratio, gust) is evaluated in full (`regress_*`: the model's own
+/// full evaluation is the reference).
+#[test]
+fn regress_control_surface_reevaluation_is_bit_identical() {
+    let doublet = Inputs {
+        delta_elevator: 0.5f64.to_radians(),
+        ..Inputs::default()
+    };
+    // away from the trim: elastic deflections, pitch rate and a flow off the trim's
+    let base = run(sim(&default_scenario()), &[0.01; 40], &doublet);
+    let elevator = Inputs {
+        delta_elevator: 0.3f64.to_radians(),
+        ..Inputs::default()
+    };
+    let phi = Inputs {
+        delta_equivalence_ratio: 0.01,
+        ..elevator
+    };
+    let gust = Inputs {
+        gust_vertical_velocity: 1.0,
+        ..elevator
+    };
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    for (first, second) in [
+        (doublet, elevator),
+        (elevator, phi),
+        (elevator, gust),
+        (phi, elevator),
+    ] {
+        let mut after = base.clone();
+        after.state_derivative(&first).unwrap();
+        let dx = bits(after.state_derivative(&second).unwrap());
+        // a full evaluation: the one before it was at other flight controls
+        let mut full = base.clone();
+        full.state_derivative(&Inputs {
+            gust_vertical_velocity: 0.5,
+            ..second
+        })
+        .unwrap();
+        assert_eq!(
+            dx,
+            bits(full.state_derivative(&second).unwrap()),
+            "{second:?} after {first:?}"
+        );
+    }
+}

@@ -5,3 +5,11 @@
 pub fn rel_error(value: f64, reference: f64) -> f64 {
     (value / reference - 1.0).abs()
 }
+
+/// Whether `a` and `b` hold the same values to the bit (same length, and NaN equal to itself
+/// only with the same payload): what a cache of results keyed on numbers must compare.
+pub fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.iter()
+        .map(|v| v.to_bits())
+        .eq(b.iter().map(|v| v.to_bits()))
+}

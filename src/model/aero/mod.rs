@@ -205,6 +205,46 @@ pub struct AeroOutputs {
     pub forebody_march: ForebodyMarch,
     /// The beam at the fuselage panels' mid-stations in the last evaluation (work space).
     beam: Vec<BeamPoint>,
+    /// The fuselage part of the last [`Aero::evaluate`], for [`Aero::evaluate_surfaces`].
+    fuselage_stage: Option<FuselageStage>,
+}
+
+/// The fuselage part of an evaluation (everything before the control surfaces: their sums
+/// continue from it) and the inputs it was computed for.
+#[derive(Debug, Clone, Copy)]
+struct FuselageStage {
+    inputs: StageInputs,
+    sums: Sums,
+    means: Means,
+    local: LocalStreams,
+}
+
+/// The plain-data inputs of an evaluation other than the control-surface deflections.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct StageInputs {
+    freestream: FlowState,
+    alpha_rad: f64,
+    q_rad_s: f64,
+    cg_station_m: f64,
+    forebody: ForebodyFlow,
+    engine_exit: Option<FlowState>,
+    piston: PistonTheory,
+    piston_reference_m_s: Option<(f64, f64)>,
+}
+
+impl StageInputs {
+    fn of(inp: &AeroInputs) -> StageInputs {
+        StageInputs {
+            freestream: inp.freestream,
+            alpha_rad: inp.alpha_rad,
+            q_rad_s: inp.q_rad_s,
+            cg_station_m: inp.cg_station_m,
+            forebody: *inp.forebody,
+            engine_exit: inp.engine_exit,
+            piston: inp.piston,
+            piston_reference_m_s: inp.piston_reference_m_s,
+        }
+    }
 }
 
 /// The lower-forebody march as [`Aero::forebody_recorded`] left it, panel by panel: what
@@ -445,6 +485,41 @@ impl Aero {
     /// Full evaluation; fills `out` (reuse it between calls: no allocation once the vectors have
     /// grown to size).
     pub fn evaluate(&self, inp: &AeroInputs, out: &mut AeroOutputs) -> ModelResult<()> {
+        out.fuselage_stage = None;
+        let (ctx, exit) = self.context(inp)?;
+        out.panels.clear();
+        out.edges.clear();
+        let mut sums = Sums::default();
+        let mut means = Means::default();
+        let local = self.fuselage(&ctx, &exit, &mut sums, &mut means, out)?;
+        let stage = FuselageStage {
+            inputs: StageInputs::of(inp),
+            sums,
+            means,
+            local,
+        };
+        self.finish(&ctx, &exit, stage, out)?;
+        out.fuselage_stage = Some(stage);
+        Ok(())
+    }
+
+    /// [`Aero::evaluate`] after the last evaluation into `out` when only the control-surface
+    /// deflections may have changed: the fuselage part is taken from `out` and the control
+    /// surfaces evaluated again, to the same bits as a full evaluation. The caller vouches that
+    /// `deformation` and `wall` are those of that evaluation; the other inputs are compared,
+    /// and a full evaluation is made when they differ.
+    pub fn evaluate_surfaces(&self, inp: &AeroInputs, out: &mut AeroOutputs) -> ModelResult<()> {
+        match out.fuselage_stage {
+            Some(stage) if stage.inputs == StageInputs::of(inp) => {
+                let (ctx, exit) = self.context(inp)?;
+                self.finish(&ctx, &exit, stage, out)
+            }
+            _ => self.evaluate(inp, out),
+        }
+    }
+
+    /// The inputs checked, the per-evaluation constants and the aftbody's exit state.
+    fn context<'a>(&self, inp: &'a AeroInputs<'a>) -> ModelResult<(Ctx<'a>, FlowState)> {
         check_freestream(&inp.freestream)?;
         for (v, what) in [
             (inp.alpha_rad, "angle of attack"),
@@ -489,13 +564,25 @@ impl Aero {
                 perturbation_m_s: (current.0 - reference.0, current.1 - reference.1),
             },
         };
-        out.panels.clear();
-        out.edges.clear();
-        let mut sums = Sums::default();
-        let mut means = Means::default();
-        let local = self.fuselage(&ctx, &exit, &mut sums, &mut means, out)?;
-        self.control_surfaces(&ctx, &exit, &local, &mut sums, &mut means, out)?;
-        let alpha = inp.alpha_rad;
+        Ok((ctx, exit))
+    }
+
+    /// The control surfaces on top of the fuselage part `stage`, and the totals.
+    fn finish(
+        &self,
+        ctx: &Ctx,
+        exit: &FlowState,
+        stage: FuselageStage,
+        out: &mut AeroOutputs,
+    ) -> ModelResult<()> {
+        let FuselageStage {
+            mut sums,
+            mut means,
+            local,
+            ..
+        } = stage;
+        self.control_surfaces(ctx, exit, &local, &mut sums, &mut means, out)?;
+        let alpha = ctx.inp.alpha_rad;
         out.steady = sums.steady.wind(alpha);
         out.unsteady = sums.unsteady.wind(alpha);
         out.viscous = sums.viscous.wind(alpha);

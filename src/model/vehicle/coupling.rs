@@ -210,7 +210,7 @@ impl SlowModels {
         if !policy.due(t_s - self.modes_time_s, fuel - self.modes_fuel_kg_m, dtemp) {
             return Ok(());
         }
-        let w = &mut slow.resolve;
+        let (modes, w) = slow.modes_mut();
         w.temps.clear();
         for i in 0..th.station_count() {
             w.temps
@@ -222,7 +222,7 @@ impl SlowModels {
         structure_profile_into(plant, &w.temps, &mut w.points, profile)?;
         plant
             .structure
-            .solve_modes_into(fuel, profile, true, &mut slow.modes, &mut w.modes)?;
+            .solve_modes_into(fuel, profile, true, modes, &mut w.modes)?;
         self.modes_fuel_kg_m = fuel;
         self.modes_temps_k.clone_from(&w.temps);
         self.modes_time_s = t_s;
@@ -238,19 +238,15 @@ impl SlowModels {
         slow: &mut SlowState,
         track: bool,
     ) -> ModelResult<()> {
-        let w = &mut slow.resolve;
+        let (modes, w) = slow.modes_mut();
         w.temps.reserve(self.modes_temps_k.len());
         let profile = w
             .profile
             .get_or_insert_with(|| TemperatureProfile::uniform(0.0));
         structure_profile_into(plant, &self.modes_temps_k, &mut w.points, profile)?;
-        plant.structure.solve_modes_into(
-            self.modes_fuel_kg_m,
-            profile,
-            track,
-            &mut slow.modes,
-            &mut w.modes,
-        )
+        plant
+            .structure
+            .solve_modes_into(self.modes_fuel_kg_m, profile, track, modes, &mut w.modes)
     }
 
     /// The eigen-solution in force, re-solved from the fuel and temperatures it was solved for

@@ -98,7 +98,12 @@ pub fn linearize(
         r.extend_from_slice(&x[..Layout::Q + 1]);
         r.push(x[Layout::ALPHA] + x[Layout::GAMMA]);
         for s in stations_m {
-            r.push(accelerometer_nz(&detail, &slow.modes, &dx[l.eta_dot()], *s));
+            r.push(accelerometer_nz(
+                &detail,
+                slow.modes(),
+                &dx[l.eta_dot()],
+                *s,
+            ));
         }
         Ok(r)
     };

@@ -36,7 +36,7 @@ impl OutputSources<'_> {
         let s = RigidState::read(x);
         let a = &self.scratch.aero;
         let e = &d.engine;
-        let modes = &self.slow.modes;
+        let modes = self.slow.modes();
         o.velocity = s.v_m_s;
         o.flight_path_angle = s.gamma_rad;
         o.altitude = s.h_m;

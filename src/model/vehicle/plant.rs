@@ -21,6 +21,7 @@ use crate::model::atmosphere::{us76, Atmosphere};
 use crate::model::dynamics::{rigid_derivatives, rigid_index, Loads, RigidState, RIGID_STATES};
 use crate::model::error::{ModelError, ModelResult};
 use crate::model::flow::FlowState;
+use crate::model::numeric::same_bits;
 use crate::model::propulsion::{Engine, EngineGeometry, EngineInputs, EngineOutputs, DUCT_STATES};
 use crate::model::structure::{
     MassProperties, ModalDeformation, Modes, Structure, TemperatureProfile,
@@ -37,7 +38,7 @@ pub struct Plant {
 }
 
 /// Options of the derivative evaluation chosen by the scenario.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlantOptions {
     pub piston: PistonTheory,
     /// Integrate the duct-volume states (seed 003) instead of the quasi-steady engine.
@@ -110,15 +111,72 @@ impl Layout {
     }
 }
 
-/// The results of the slow submodels that the fast derivative evaluation reads.
+/// The results of the slow submodels that the fast derivative evaluation reads. Every change
+/// goes through a method that gives the contents a new [`SlowState::epoch`], so that what a
+/// work space kept from an evaluation is known to still hold.
 #[derive(Debug, Clone)]
 pub struct SlowState {
     /// Latest eigen-solution.
-    pub modes: Modes,
+    modes: Modes,
     /// Wall temperature for skin friction, by surface and station.
-    pub wall: StationWall,
+    wall: StationWall,
     /// Scratch of the mode re-solutions (not part of the results).
-    pub resolve: super::coupling::ResolveWork,
+    resolve: super::coupling::ResolveWork,
+    epoch: u64,
+}
+
+/// A number no contents of any [`SlowState`] in this process had before.
+fn new_epoch() -> u64 {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+    NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+}
+
+impl SlowState {
+    /// No modes yet, and the wall `wall`.
+    pub fn new(wall: StationWall) -> SlowState {
+        SlowState {
+            modes: Modes::default(),
+            wall,
+            resolve: Default::default(),
+            epoch: new_epoch(),
+        }
+    }
+
+    pub fn modes(&self) -> &Modes {
+        &self.modes
+    }
+
+    pub fn wall(&self) -> &StationWall {
+        &self.wall
+    }
+
+    /// Identity of the contents: equal epochs, equal contents (a clone keeps it; any change
+    /// takes a new one).
+    pub fn epoch(&self) -> u64 {
+        self.epoch
+    }
+
+    pub fn set_modes(&mut self, modes: Modes) {
+        self.modes = modes;
+        self.epoch = new_epoch();
+    }
+
+    pub fn set_wall(&mut self, wall: StationWall) {
+        self.wall = wall;
+        self.epoch = new_epoch();
+    }
+
+    /// The wall, to change in place.
+    pub fn wall_mut(&mut self) -> &mut StationWall {
+        self.epoch = new_epoch();
+        &mut self.wall
+    }
+
+    /// The modes, to re-solve in place, and the re-solution's scratch.
+    pub fn modes_mut(&mut self) -> (&mut Modes, &mut super::coupling::ResolveWork) {
+        self.epoch = new_epoch();
+        (&mut self.modes, &mut self.resolve)
+    }
 }
 
 /// Wall temperatures along each surface from its thermal stations (piecewise linear, constant
@@ -172,9 +230,34 @@ pub struct Scratch {
     panels: Vec<(f64, f64, f64)>,
     forces: Vec<f64>,
     eta_ddot: Vec<f64>,
+    /// What the last full evaluation keeps for one that differs from it only in the control
+    /// surfaces, and the state it was made at.
+    kept: Option<Kept>,
+    kept_x: Vec<f64>,
+}
+
+/// The parts of an evaluation that the control-surface deflections do not reach, and what
+/// they were computed from besides the state: a controller that moves only the elevator
+/// between two evaluations at one state (the start of a step after the outputs' evaluation)
+/// gets the second from the plates and the equations of motion alone.
+#[derive(Debug, Clone, Copy)]
+struct Kept {
+    slow_epoch: u64,
+    opts: PlantOptions,
+    /// Bits of the other controls: equivalence ratio, diffuser area ratio, gust.
+    controls: [u64; 3],
+    front: Front,
+    engine: EngineOutputs,
+}
+
+impl Kept {
+    fn other_controls(c: &Controls) -> [u64; 3] {
+        [c.equivalence_ratio, c.diffuser_area_ratio, c.gust_up_m_s].map(f64::to_bits)
+    }
 }
 
 /// The first steps of an evaluation (see the module doc).
+#[derive(Debug, Clone, Copy)]
 struct Front {
     rigid: RigidState,
     mass: MassProperties,
@@ -268,7 +351,7 @@ impl Vehicle {
         let freestream = atmosphere.flow_at_mach(rigid.v_m_s / atmosphere.a_m_s);
         // A vertical gust (air moving up) raises the angle of attack of the relative wind.
         let alpha = rigid.alpha_rad + (controls.gust_up_m_s / rigid.v_m_s).atan();
-        let modes = &slow.modes;
+        let modes = slow.modes();
         let deformation = ModalDeformation::new(modes, &x[layout.eta()], &x[layout.eta_dot()]);
         let forebody = match march {
             Some(r) => plant
@@ -326,10 +409,23 @@ impl Vehicle {
         scratch: &mut Scratch,
     ) -> ModelResult<Detail> {
         let (plant, layout, opts) = (&self.plant, &self.layout, &self.opts);
-        let f = self.front(slow, x, controls, Some(&mut scratch.aero.forebody_march))?;
-        let modes = &slow.modes;
+        let kept = scratch.kept.as_ref().filter(|k| {
+            k.slow_epoch == slow.epoch()
+                && k.opts == *opts
+                && k.controls == Kept::other_controls(controls)
+                && same_bits(&scratch.kept_x, x)
+        });
+        let reuse = kept.is_some();
+        let (f, engine) = match kept {
+            Some(k) => (k.front, k.engine),
+            None => {
+                scratch.kept = None;
+                let f = self.front(slow, x, controls, Some(&mut scratch.aero.forebody_march))?;
+                (f, plant.engine.evaluate(&f.engine_in)?)
+            }
+        };
+        let modes = slow.modes();
         let deformation = ModalDeformation::new(modes, &x[layout.eta()], &x[layout.eta_dot()]);
-        let engine = plant.engine.evaluate(&f.engine_in)?;
         let aero_in = AeroInputs {
             freestream: f.freestream,
             alpha_rad: f.alpha,
@@ -340,11 +436,24 @@ impl Vehicle {
             deformation: &deformation,
             forebody: &f.forebody,
             engine_exit: Some(engine.exit),
-            wall: &slow.wall,
+            wall: slow.wall(),
             piston: opts.piston,
             piston_reference_m_s: opts.piston_reference_m_s,
         };
-        plant.aero.evaluate(&aero_in, &mut scratch.aero)?;
+        if reuse {
+            plant.aero.evaluate_surfaces(&aero_in, &mut scratch.aero)?;
+        } else {
+            plant.aero.evaluate(&aero_in, &mut scratch.aero)?;
+            scratch.kept = Some(Kept {
+                slow_epoch: slow.epoch(),
+                opts: *opts,
+                controls: Kept::other_controls(controls),
+                front: f,
+                engine,
+            });
+            scratch.kept_x.clear();
+            scratch.kept_x.extend_from_slice(x);
+        }
         let a = &scratch.aero;
         let loads = Loads {
             x_n: a.x_body_n + engine.fx_n,

@@ -33,6 +33,7 @@ use crate::model::aero::body_velocity;
 use crate::model::constants::K_PER_DEG_R;
 use crate::model::dynamics::{RigidState, RIGID_STATES};
 use crate::model::error::{ModelError, ModelResult};
+use crate::model::numeric::same_bits;
 use serde::Deserialize;
 
 /// Severity of a message the simulation wants the FMU to log.
@@ -173,11 +174,7 @@ impl Simulation {
         let t_wall0 = simcfg.initial_wall_temperature_deg_r * K_PER_DEG_R;
         let fuel0 = ic.fuel_fraction * plant.structure.fuel_capacity_kg_per_m();
         let models = SlowModels::new(&plant, t_wall0, fuel0, t_start_s);
-        let mut slow = SlowState {
-            modes: Default::default(),
-            wall: models.wall(&plant),
-            resolve: Default::default(),
-        };
+        let mut slow = SlowState::new(models.wall(&plant));
         models.solve_modes_in_force(&plant, &mut slow, false)?;
         let atm = crate::model::atmosphere::us76(ic.altitude_m)?;
         let v0 = ic.mach * atm.a_m_s;
@@ -242,7 +239,7 @@ impl Simulation {
             sim.trim()?;
         }
         // L will first be computed for the modes in force now
-        let modes = &sim.slow.modes;
+        let modes = sim.slow.modes();
         sim.state.fast.etd.omega_ref = (0..modes.count()).map(|i| modes.omega_rad_s(i)).collect();
         sim.vehicle.opts.dynamic_propulsion = options.dynamic_propulsion;
         sim.vehicle.opts.piston_reference_m_s = Some(body_velocity(
@@ -269,7 +266,7 @@ impl Simulation {
                 sim.law.reference.alpha_rad.to_degrees(),
                 sim.law.reference.elevator_rad.to_degrees(),
                 sim.law.reference.equivalence_ratio,
-                sim.slow.modes.omega_rad_s(0)
+                sim.slow.modes().omega_rad_s(0)
             ),
         ));
         Ok(sim)
@@ -403,7 +400,7 @@ impl Simulation {
                     .structure_update(plant, &fast.x, fast.t_s, &mut self.slow)
                     .map_err(at)?;
                 if self.state.models.modes_time_s != solved_at {
-                    let modes = &self.slow.modes;
+                    let modes = self.slow.modes();
                     fast.etd
                         .modes_resolved((0..modes.count()).map(|i| modes.omega_rad_s(i)));
                 }
@@ -478,7 +475,7 @@ impl Simulation {
             &self.ws.scratch,
             self.options.thermal_interval_s,
         )?;
-        self.state.models.refresh_wall(plant, &mut self.slow.wall);
+        self.state.models.refresh_wall(plant, self.slow.wall_mut());
         Ok(())
     }
 
@@ -543,7 +540,7 @@ impl Simulation {
 
     /// Writes the dynamic state through `io` (FMU state save and serialization).
     pub fn save(&self, io: &mut impl StateFields) -> Result<(), String> {
-        let modes = &self.slow.modes;
+        let modes = self.slow.modes();
         let mut omegas: Vec<f64> = (0..modes.count()).map(|i| modes.omega_rad_s(i)).collect();
         self.state.clone().fields(&mut omegas, io)
     }
@@ -569,7 +566,7 @@ impl Simulation {
             || m.modes_temps_k.len() != nst
             || m.heat_h.len() != nst
             || m.heat_taw.len() != nst
-            || omegas.len() != self.slow.modes.count()
+            || omegas.len() != self.slow.modes().count()
         {
             return Err("saved simulation state does not match this model".into());
         }
@@ -580,10 +577,10 @@ impl Simulation {
         st.models.thermal = thermal;
         let modes = st
             .models
-            .resolve_modes(plant, &self.slow.modes, &omegas)
+            .resolve_modes(plant, self.slow.modes(), &omegas)
             .map_err(|e| e.to_string())?;
-        self.slow.modes = modes;
-        self.slow.wall = st.models.wall(plant);
+        self.slow.set_modes(modes);
+        self.slow.set_wall(st.models.wall(plant));
         self.state = st;
         // f under the history's inputs, as the saved run had it at hand after its last step:
         // the outputs' evaluation below when the inputs are still those, else its own.
@@ -644,14 +641,6 @@ impl Simulation {
         self.ws.first_inputs = None;
         self.update_outputs(&Inputs::default())
     }
-}
-
-/// Whether `a` and `b` hold the same values to the bit (an input is the same only if it is
-/// bit for bit: a step's history must not outlive any change).
-fn same_bits(a: &[f64], b: &[f64]) -> bool {
-    a.iter()
-        .map(|v| v.to_bits())
-        .eq(b.iter().map(|v| v.to_bits()))
 }
 
 /// Logs each saturation once per episode: the flags not warned about before get their message;
