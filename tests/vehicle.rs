@@ -417,9 +417,10 @@ fn analytic_out_of_range_inputs_saturate_with_a_warning() {
 
 /// An evaluation after one at the same state that differs only in the elevator or canard takes
 /// the fuselage, engine and forebody from the first (only the plates and the equations of
-/// motion are evaluated again): the derivative has the bits of a full evaluation, and a change
-/// of another input (equivalence ratio, gust) is evaluated in full (`regress_*`: the model's own
-/// full evaluation is the reference).
+/// motion are evaluated again); one that differs in the engine's controls as well takes the
+/// forebody and the fuselage ahead of the aftbody; a gust is evaluated in full. Each derivative
+/// has the bits of a full evaluation (`regress_*`: the model's own full evaluation is the
+/// reference).
 #[test]
 fn regress_control_surface_reevaluation_is_bit_identical() {
     let doublet = Inputs {
@@ -440,12 +441,17 @@ fn regress_control_surface_reevaluation_is_bit_identical() {
         gust_vertical_velocity: 1.0,
         ..elevator
     };
+    let diffuser = Inputs {
+        delta_diffuser_area_ratio: 0.02,
+        ..phi
+    };
     let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
     for (first, second) in [
         (doublet, elevator),
         (elevator, phi),
         (elevator, gust),
         (phi, elevator),
+        (phi, diffuser),
     ] {
         let mut after = base.clone();
         after.state_derivative(&first).unwrap();

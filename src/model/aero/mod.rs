@@ -205,8 +205,28 @@ pub struct AeroOutputs {
     pub forebody_march: ForebodyMarch,
     /// The beam at the fuselage panels' mid-stations in the last evaluation (work space).
     beam: Vec<BeamPoint>,
-    /// The fuselage part of the last [`Aero::evaluate`], for [`Aero::evaluate_surfaces`].
+    /// The fuselage part of the last evaluation, and its march as it stood at the first
+    /// aftbody station (what the engine's exit state does not reach), for
+    /// [`Aero::evaluate_after`].
     fuselage_stage: Option<FuselageStage>,
+    aftbody_march: Option<March>,
+}
+
+/// The march over the fuselage stations as it stands before station `next`: the two surfaces'
+/// flows, the sums so far, and how many panel loads and edges it has written.
+#[derive(Debug, Clone, Copy)]
+struct March {
+    next: usize,
+    upper: Marcher,
+    lower: Marcher,
+    prev_part: LowerPart,
+    /// The lower forebody is still the one `forebody_recorded` marched.
+    reuse: bool,
+    local: LocalStreams,
+    sums: Sums,
+    means: Means,
+    panels: usize,
+    edges: usize,
 }
 
 /// The fuselage part of an evaluation (everything before the control surfaces: their sums
@@ -486,36 +506,78 @@ impl Aero {
     /// grown to size).
     pub fn evaluate(&self, inp: &AeroInputs, out: &mut AeroOutputs) -> ModelResult<()> {
         out.fuselage_stage = None;
+        out.aftbody_march = None;
         let (ctx, exit) = self.context(inp)?;
         out.panels.clear();
         out.edges.clear();
-        let mut sums = Sums::default();
-        let mut means = Means::default();
-        let local = self.fuselage(&ctx, &exit, &mut sums, &mut means, out)?;
-        let stage = FuselageStage {
-            inputs: StageInputs::of(inp),
-            sums,
-            means,
-            local,
+        beam_at_each(inp.deformation, &self.mid_stations, &mut out.beam)?;
+        let (fs, gamma) = (inp.freestream, self.options.gamma);
+        let march = March {
+            next: 0,
+            upper: Marcher::new(fs, gamma, R_AIR),
+            lower: Marcher::new(fs, gamma, R_AIR),
+            prev_part: LowerPart::Forebody,
+            reuse: out.forebody_march.start == Some((fs, gamma)),
+            local: LocalStreams::default(),
+            sums: Sums::default(),
+            means: Means::default(),
+            panels: 0,
+            edges: 0,
         };
-        self.finish(&ctx, &exit, stage, out)?;
-        out.fuselage_stage = Some(stage);
-        Ok(())
+        self.march_and_finish(&ctx, &exit, march, out)
     }
 
-    /// [`Aero::evaluate`] after the last evaluation into `out` when only the control-surface
-    /// deflections may have changed: the fuselage part is taken from `out` and the control
-    /// surfaces evaluated again, to the same bits as a full evaluation. The caller vouches that
-    /// `deformation` and `wall` are those of that evaluation; the other inputs are compared,
-    /// and a full evaluation is made when they differ.
-    pub fn evaluate_surfaces(&self, inp: &AeroInputs, out: &mut AeroOutputs) -> ModelResult<()> {
-        match out.fuselage_stage {
-            Some(stage) if stage.inputs == StageInputs::of(inp) => {
+    /// [`Aero::evaluate`] after the last evaluation into `out`, reusing what its inputs
+    /// share with that one: with only the control-surface deflections changed, the whole
+    /// fuselage part (the control surfaces are evaluated again); with the engine's exit state
+    /// changed as well, the march up to the first aftbody station. The results have the bits of
+    /// a full evaluation. The caller vouches that `deformation` and `wall` are those of that
+    /// evaluation; the other inputs are compared, and a full evaluation is made when more
+    /// differs.
+    pub fn evaluate_after(&self, inp: &AeroInputs, out: &mut AeroOutputs) -> ModelResult<()> {
+        let now = StageInputs::of(inp);
+        let (stage, march) = (out.fuselage_stage.take(), out.aftbody_march);
+        match (stage, march) {
+            (Some(stage), _) if stage.inputs == now => {
                 let (ctx, exit) = self.context(inp)?;
-                self.finish(&ctx, &exit, stage, out)
+                self.finish(&ctx, &exit, stage, out)?;
+                out.fuselage_stage = Some(stage);
+                Ok(())
+            }
+            (Some(stage), Some(march))
+                if StageInputs {
+                    engine_exit: now.engine_exit,
+                    ..stage.inputs
+                } == now =>
+            {
+                let (ctx, exit) = self.context(inp)?;
+                out.panels.truncate(march.panels);
+                out.edges.truncate(march.edges);
+                self.march_and_finish(&ctx, &exit, march, out)
             }
             _ => self.evaluate(inp, out),
         }
+    }
+
+    /// Marches the fuselage from `march` to the tail, then the control surfaces and the totals;
+    /// keeps the fuselage part in `out`.
+    fn march_and_finish(
+        &self,
+        ctx: &Ctx,
+        exit: &FlowState,
+        mut march: March,
+        out: &mut AeroOutputs,
+    ) -> ModelResult<()> {
+        self.fuselage(ctx, exit, &mut march, out)?;
+        let stage = FuselageStage {
+            inputs: StageInputs::of(ctx.inp),
+            sums: march.sums,
+            means: march.means,
+            local: march.local,
+        };
+        self.finish(ctx, exit, stage, out)?;
+        out.fuselage_stage = Some(stage);
+        Ok(())
     }
 
     /// The inputs checked, the per-evaluation constants and the aftbody's exit state.
@@ -596,35 +658,43 @@ impl Aero {
         Ok(())
     }
 
-    /// Marches the upper and lower fuselage surfaces, adding their forces, pressures, beam loads
-    /// and boundary-layer edges; returns the streams that reach the control surfaces.
+    /// Marches the upper and lower fuselage surfaces from `m` to the tail, adding their forces,
+    /// pressures, beam loads and boundary-layer edges, and the streams that reach the control
+    /// surfaces; keeps the march at the first aftbody station in `out` (the beam in `out.beam`).
     fn fuselage(
         &self,
         ctx: &Ctx,
         exit: &FlowState,
-        sums: &mut Sums,
-        means: &mut Means,
+        m: &mut March,
         out: &mut AeroOutputs,
-    ) -> ModelResult<LocalStreams> {
+    ) -> ModelResult<()> {
         let inp = ctx.inp;
         let g = &self.geometry;
         let gamma = self.options.gamma;
         let fs = inp.freestream;
         let alpha = inp.alpha_rad;
-        let mut upper = Marcher::new(fs, gamma, R_AIR);
-        let mut lower = Marcher::new(fs, gamma, R_AIR);
         let exit_s = g.exit_station_m();
         let shock_outside_lip = self.options.nacelle_inflow == NacelleInflow::ShockLayer
             && inp.forebody.shock_angle_rad > inp.forebody.lip_z_m.atan2(inp.forebody.lip_x_m);
         let canard_s = g.canard.map(|c| c.hinge_s_m);
-        let mut local = LocalStreams::default();
-        let mut prev_part = LowerPart::Forebody;
-        // The lower forebody as `forebody_recorded` marched it, while the angles agree.
-        let mut reuse = out.forebody_march.start == Some((fs, gamma));
-        beam_at_each(inp.deformation, &self.mid_stations, &mut out.beam)?;
-        for (i, ((s0, s1, sm), (rigid_upper, rigid_lower, part))) in
-            intervals(&self.breaks).zip(&self.rigid_panels).enumerate()
-        {
+        let stations = intervals(&self.breaks).zip(&self.rigid_panels).enumerate();
+        for (i, ((s0, s1, sm), (rigid_upper, rigid_lower, part))) in stations.skip(m.next) {
+            if *part == LowerPart::Aftbody && out.aftbody_march.is_none() {
+                m.next = i;
+                m.panels = out.panels.len();
+                m.edges = out.edges.len();
+                out.aftbody_march = Some(*m);
+            }
+            let March {
+                upper,
+                lower,
+                prev_part,
+                reuse,
+                local,
+                sums,
+                means,
+                ..
+            } = m;
             let ds = s1 - s0;
             let beam = out.beam[i];
             let turn = SlopeTurn::new(beam.slope);
@@ -650,14 +720,15 @@ impl Aero {
             let state = match part {
                 LowerPart::Forebody | LowerPart::Nacelle => {
                     if part == LowerPart::Nacelle
-                        && prev_part == LowerPart::Forebody
+                        && *prev_part == LowerPart::Forebody
                         && !shock_outside_lip
                     {
                         // the nacelle underside starts afresh in the freestream at the cowl lip
-                        lower = Marcher::new(fs, gamma, R_AIR);
+                        *lower = Marcher::new(fs, gamma, R_AIR);
                     }
                     let theta = pl.theta(alpha);
-                    let recorded = if reuse && part == LowerPart::Forebody {
+                    // the lower forebody as `forebody_recorded` marched it, while the angles agree
+                    let recorded = if *reuse && part == LowerPart::Forebody {
                         out.forebody_march.panels.get(i).copied()
                     } else {
                         None
@@ -668,7 +739,7 @@ impl Aero {
                             lower.theta_rad = theta;
                         }
                         _ => {
-                            reuse = false;
+                            *reuse = false;
                             lower.turn_to(theta)?;
                         }
                     }
@@ -682,7 +753,7 @@ impl Aero {
                 }
                 LowerPart::Aftbody => plume(exit, fs.p_pa, sm - exit_s, g.aftbody_m, gamma, R_AIR),
             };
-            prev_part = part;
+            *prev_part = part;
             if canard_s.is_some_and(|c| c >= s0 && c <= s1) {
                 local.canard = Some([
                     Stream {
@@ -705,7 +776,8 @@ impl Aero {
                 fz_n_per_m: (fu.fz() + fl.fz()) / ds,
             });
         }
-        Ok(local)
+        m.next = self.rigid_panels.len();
+        Ok(())
     }
 
     /// Elevator and canard, each face reached by its stream (see the module doc).

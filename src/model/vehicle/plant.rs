@@ -236,23 +236,26 @@ pub struct Scratch {
     kept_x: Vec<f64>,
 }
 
-/// The parts of an evaluation that the control-surface deflections do not reach, and what
-/// they were computed from besides the state: a controller that moves only the elevator
-/// between two evaluations at one state (the start of a step after the outputs' evaluation)
-/// gets the second from the plates and the equations of motion alone.
+/// The parts of an evaluation that the control-surface deflections and the engine's controls
+/// do not reach, and what they were computed from besides the state: a controller that moves
+/// the elevator (or the equivalence ratio, or the diffuser) between two evaluations at one
+/// state, as at the start of a step after the outputs' evaluation, gets the second without the
+/// forebody (and without the engine and the fuselage ahead of the aftbody).
 #[derive(Debug, Clone, Copy)]
 struct Kept {
     slow_epoch: u64,
     opts: PlantOptions,
-    /// Bits of the other controls: equivalence ratio, diffuser area ratio, gust.
-    controls: [u64; 3],
+    /// Bits of the gust (it moves the angle of attack) and of the engine's controls
+    /// (equivalence ratio, diffuser area ratio).
+    gust: u64,
+    engine_controls: [u64; 2],
     front: Front,
     engine: EngineOutputs,
 }
 
 impl Kept {
-    fn other_controls(c: &Controls) -> [u64; 3] {
-        [c.equivalence_ratio, c.diffuser_area_ratio, c.gust_up_m_s].map(f64::to_bits)
+    fn engine_controls(c: &Controls) -> [u64; 2] {
+        [c.equivalence_ratio, c.diffuser_area_ratio].map(f64::to_bits)
     }
 }
 
@@ -412,12 +415,19 @@ impl Vehicle {
         let kept = scratch.kept.as_ref().filter(|k| {
             k.slow_epoch == slow.epoch()
                 && k.opts == *opts
-                && k.controls == Kept::other_controls(controls)
+                && k.gust == controls.gust_up_m_s.to_bits()
                 && same_bits(&scratch.kept_x, x)
         });
-        let reuse = kept.is_some();
+        let after = kept.is_some();
         let (f, engine) = match kept {
-            Some(k) => (k.front, k.engine),
+            Some(k) if k.engine_controls == Kept::engine_controls(controls) => (k.front, k.engine),
+            Some(k) => {
+                // the engine's inputs as `front` builds them, with the new controls
+                let mut f = k.front;
+                f.engine_in.equivalence_ratio = controls.equivalence_ratio;
+                f.engine_in.diffuser_area_ratio = controls.diffuser_area_ratio;
+                (f, plant.engine.evaluate(&f.engine_in)?)
+            }
             None => {
                 scratch.kept = None;
                 let f = self.front(slow, x, controls, Some(&mut scratch.aero.forebody_march))?;
@@ -440,20 +450,21 @@ impl Vehicle {
             piston: opts.piston,
             piston_reference_m_s: opts.piston_reference_m_s,
         };
-        if reuse {
-            plant.aero.evaluate_surfaces(&aero_in, &mut scratch.aero)?;
+        if after {
+            plant.aero.evaluate_after(&aero_in, &mut scratch.aero)?;
         } else {
             plant.aero.evaluate(&aero_in, &mut scratch.aero)?;
-            scratch.kept = Some(Kept {
-                slow_epoch: slow.epoch(),
-                opts: *opts,
-                controls: Kept::other_controls(controls),
-                front: f,
-                engine,
-            });
             scratch.kept_x.clear();
             scratch.kept_x.extend_from_slice(x);
         }
+        scratch.kept = Some(Kept {
+            slow_epoch: slow.epoch(),
+            opts: *opts,
+            gust: controls.gust_up_m_s.to_bits(),
+            engine_controls: Kept::engine_controls(controls),
+            front: f,
+            engine,
+        });
         let a = &scratch.aero;
         let loads = Loads {
             x_n: a.x_body_n + engine.fx_n,
