@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HypersonicVehicle" guid="{9b9eee2d-7170-7552-bd2a-6a89c13f5367}" description="Flexible air-breathing hypersonic vehicle (AFRL generic scramjet vehicle): first-principles longitudinal flight dynamics with shock-expansion and piston-theory aerodynamics, a quasi-1D scramjet, an assumed-modes beam and three-layer TPS heat transfer. Two-dimensional: forces, masses and inertias are per metre of span." author="HypersonicVehicle developers" version="0.1.0" generationTool="hand-maintained modelDescription.xml" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HypersonicVehicle" guid="{345e94a1-e32e-0ec5-d381-3d6dcb118339}" description="Flexible air-breathing hypersonic vehicle (AFRL generic scramjet vehicle): first-principles longitudinal flight dynamics with shock-expansion and piston-theory aerodynamics, a quasi-1D scramjet, an assumed-modes beam and three-layer TPS heat transfer. Two-dimensional: forces, masses and inertias are per metre of span." author="HypersonicVehicle developers" version="0.1.0" generationTool="hand-maintained modelDescription.xml" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HypersonicVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -111,10 +111,10 @@
     <!-- 10 --><ScalarVariable name="integrator_step" valueReference="8" description="Internal fixed step of the Runge-Kutta integrator (upper bound: sub-steps land on every communication point)" causality="parameter" variability="fixed">
       <Real unit="s" start="0.01"/>
     </ScalarVariable>
-    <!-- 11 --><ScalarVariable name="integrator_method" valueReference="0" description="Integrator: 2 = explicit midpoint, 4 = classical Runge-Kutta (both fixed step), 5 = error-controlled Dormand-Prince 5(4) with steps no longer than integrator_step, 6 = exponential (third-order exponential Adams: the stiff linear part of a Jacobian integrated exactly; fixed step; runs dynamic_propulsion at the default step)" causality="parameter" variability="fixed">
-      <Integer start="6"/>
+    <!-- 11 --><ScalarVariable name="integrator_method" valueReference="0" description="Integrator: 2 = explicit midpoint, 4 = classical Runge-Kutta (both fixed step), 5 = error-controlled Dormand-Prince 5(4) with steps no longer than integrator_step, 6 = exponential (third-order exponential Adams: the stiff linear part of a Jacobian integrated exactly; fixed step; runs dynamic_propulsion at the default step), 7 = the exponential method with error control: steps of integrator_step times 2^k up to integrator_max_step, chosen from the estimated local error against integrator_tolerance, never shorter than method 6's" causality="parameter" variability="fixed">
+      <Integer start="7"/>
     </ScalarVariable>
-    <!-- 12 --><ScalarVariable name="integrator_tolerance" valueReference="9" description="Relative (and, in SI units, absolute) tolerance of the error-controlled integrator (integrator_method = 5)" causality="parameter" variability="fixed">
+    <!-- 12 --><ScalarVariable name="integrator_tolerance" valueReference="9" description="Tolerance of the error-controlled integrators: relative (and, in SI units, absolute) for integrator_method = 5; for 7, the local error per step relative to each state's scale (README, integrators)" causality="parameter" variability="fixed">
       <Real start="1e-6"/>
     </ScalarVariable>
     <!-- 13 --><ScalarVariable name="thermal_update_interval" valueReference="10" description="Interval at which the TPS conduction model is advanced (it sub-steps at its own stable step)" causality="parameter" variability="fixed">
@@ -551,6 +551,9 @@
     </ScalarVariable>
     <!-- 157 --><ScalarVariable name="elevator_regime" valueReference="4" description="Flow reaching the elevator: 0 = both faces in the freestream (aero.control_surface_inflow = freestream), 1 = both faces in the flow under the nacelle, 2 = lower face under the nacelle and upper face in the plume (leading edge above the shear layer)" causality="output" variability="discrete">
       <Integer/>
+    </ScalarVariable>
+    <!-- 158 --><ScalarVariable name="integrator_max_step" valueReference="145" description="Longest step of the error-controlled exponential integrator (integrator_method = 7); its steps are also broken at the communication points and the slow-model updates" causality="parameter" variability="fixed">
+      <Real unit="s" start="1.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

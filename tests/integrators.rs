@@ -56,8 +56,15 @@ fn every_step(k: usize) -> f64 {
 
 /// [`run`] with `extra(k)` (rad) added to the doublet's elevator at communication step `k`.
 fn run_with(method: i32, step: f64, dynamic: bool, extra: impl Fn(usize) -> f64) -> Vec<Row> {
-    let mut sim = Simulation::new(DEFAULT_VEHICLE_JSON, &scenario(method, step, dynamic), 0.0)
-        .expect("initialization");
+    run_scenario(&scenario(method, step, dynamic), 1, extra)
+}
+
+/// The default experiment of `sc` at communication steps of `every` times `H` (the doublet's
+/// times are multiples of it), with `extra(k)` (rad) added to the elevator at step `k` (in
+/// units of `H`): the compared quantities at every communication point.
+fn run_scenario(sc: &Scenario, every: usize, extra: impl Fn(usize) -> f64) -> Vec<Row> {
+    let dynamic = sc.dynamic_propulsion;
+    let mut sim = Simulation::new(DEFAULT_VEHICLE_JSON, sc, 0.0).expect("initialization");
     let pick = |sim: &Simulation| {
         let (o, x) = (sim.outputs(), sim.state());
         let n = x.len();
@@ -82,7 +89,7 @@ fn run_with(method: i32, step: f64, dynamic: bool, extra: impl Fn(usize) -> f64)
     };
     let mut de = 0.0;
     let mut out = vec![pick(&sim)];
-    for k in 0..STEPS {
+    for k in (0..STEPS).step_by(every) {
         if let Some((_, a)) = DOUBLET.iter().find(|(at, _)| *at == k) {
             de = a.to_radians();
         }
@@ -90,7 +97,8 @@ fn run_with(method: i32, step: f64, dynamic: bool, extra: impl Fn(usize) -> f64)
             delta_elevator: de + extra(k),
             ..Inputs::default()
         };
-        sim.do_step(k as f64 * H, H, &inp).expect("step");
+        sim.do_step(k as f64 * H, every as f64 * H, &inp)
+            .expect("step");
         out.push(pick(&sim));
     }
     out
@@ -136,12 +144,36 @@ fn assert_targets(e: &Row) {
 #[ignore = "slow: 40 000 reference RK4 steps; run with cargo test --release -- --ignored"]
 fn ref_exponential_integrator_meets_the_accuracy_targets() {
     let reference = run(4, 5e-4, false);
-    for (name, method) in [("RK4", 4), ("exponential", 6)] {
+    for (name, method) in [("RK4", 4), ("exponential", 6), ("error-controlled", 7)] {
         let e = errors(run(method, H, false).iter(), &reference);
         show(name, &e, 8);
-        if method == 6 {
+        if method != 4 {
             assert_targets(&e);
         }
+    }
+}
+
+/// The error-controlled exponential integrator (the default) at communication steps of 0.05
+/// and 0.1 s, where its steps grow beyond integrator_step between the doublet's input steps,
+/// against the RK4 reference at the common points: the same targets (measured at
+/// integrator_tolerance 1e-6: rigid body 1.0e-6 (V) to 3.6e-6 (Q) at 0.05 s, 8.4e-7 to 2.8e-6
+/// at 0.1 s; eta_3 4.7e-4; the fixed-step method at integrator_step 0.05 s: Q 2.5e-4).
+#[test]
+#[ignore = "slow: 40 000 reference RK4 steps; run with cargo test --release -- --ignored"]
+fn ref_error_controlled_exponential_meets_the_targets_at_long_communication_steps() {
+    let reference = run(4, 5e-4, false);
+    for every in [5, 10] {
+        let r = run_scenario(&default_scenario(), every, |_| 0.0);
+        let e = errors(
+            r.iter(),
+            &reference.iter().step_by(every).copied().collect::<Vec<_>>(),
+        );
+        show(
+            &format!("error-controlled, communication step {}", every as f64 * H),
+            &e,
+            8,
+        );
+        assert_targets(&e);
     }
 }
 
@@ -153,10 +185,10 @@ fn ref_exponential_integrator_meets_the_accuracy_targets() {
 #[ignore = "slow: 40 000 reference RK4 steps; run with cargo test --release -- --ignored"]
 fn ref_exponential_integrator_meets_the_targets_with_an_input_changing_every_step() {
     let reference = run_with(4, 5e-4, false, every_step);
-    for (name, method) in [("RK4", 4), ("exponential", 6)] {
+    for (name, method) in [("RK4", 4), ("exponential", 6), ("error-controlled", 7)] {
         let e = errors(run_with(method, H, false, every_step).iter(), &reference);
         show(name, &e, 8);
-        if method == 6 {
+        if method != 4 {
             assert_targets(&e);
         }
     }
@@ -183,14 +215,17 @@ fn dynamic_reference() -> Vec<Row> {
 #[ignore = "release: 20 s of the default experiment; run with cargo test --release -- --ignored"]
 fn ref_dynamic_propulsion_at_the_default_step() {
     let reference = dynamic_reference();
-    let r = run(6, H, true);
-    let e = errors(r.iter().step_by(RECORD_EVERY), &reference);
-    show("exponential, dynamic propulsion", &e, 11);
-    assert_targets(&e);
-    // The duct states themselves (no target in issue 11; measured 1.3e-4 to 1.8e-4 of their
-    // excursions, the largest just after the doublet's steps; this bound guards that level).
-    for (n, v) in NAMES.iter().zip(&e).skip(8) {
-        assert!(*v < 4e-4, "{n}: {v:.3e} of its excursion");
+    for method in [6, 7] {
+        let r = run(method, H, true);
+        let e = errors(r.iter().step_by(RECORD_EVERY), &reference);
+        show(&format!("method {method}, dynamic propulsion"), &e, 11);
+        assert_targets(&e);
+        // The duct states themselves (no target in issue 11; measured 1.3e-4 to 1.8e-4 of
+        // their excursions, the largest just after the doublet's steps; this bound guards
+        // that level).
+        for (n, v) in NAMES.iter().zip(&e).skip(8) {
+            assert!(*v < 4e-4, "{n}: {v:.3e} of its excursion");
+        }
     }
 }
 
@@ -227,6 +262,98 @@ fn ref_dynamic_propulsion_reference_file_is_current() {
             "{n}: the recorded reference is stale by {v:.3e} of its excursion"
         );
     }
+}
+
+/// The error control itself, on the default vehicle at 0.1 s communication steps: the level
+/// rises while the trimmed vehicle flies steadily (2 s), falls to 0 at the 1 deg elevator step
+/// and stays below its steady value while the short-period response rings (the next 0.5 s);
+/// in a steady cruise at 1 s communication steps (constant mass) it rises to at least 4 (steps
+/// of about 0.16 s and longer; measured 5, 0.25 s steps).
+#[test]
+fn adaptive_level_falls_at_an_input_step_and_rises_in_a_cruise() {
+    let sc = scenario(7, H, false);
+    let mut sim = Simulation::new(DEFAULT_VEHICLE_JSON, &sc, 0.0).expect("initialization");
+    let elevator = |deg: f64| Inputs {
+        delta_elevator: deg.to_radians(),
+        ..Inputs::default()
+    };
+    for k in 0..20 {
+        sim.do_step(k as f64 * 0.1, 0.1, &elevator(0.0))
+            .expect("step");
+    }
+    let steady = sim.integrator_level();
+    assert!(steady >= 3, "level {steady} after 2 s of steady flight");
+    for k in 20..25 {
+        sim.do_step(k as f64 * 0.1, 0.1, &elevator(1.0))
+            .expect("step");
+        let level = sim.integrator_level();
+        assert!(
+            level < steady,
+            "level {level} at {} s after the input step",
+            k - 19
+        );
+    }
+    let mut cruise = sc.clone();
+    cruise.constant_mass = true;
+    let mut sim = Simulation::new(DEFAULT_VEHICLE_JSON, &cruise, 0.0).expect("initialization");
+    for k in 0..30 {
+        sim.do_step(k as f64, 1.0, &Inputs::default())
+            .expect("step");
+    }
+    assert!(
+        sim.integrator_level() >= 4,
+        "level {}",
+        sim.integrator_level()
+    );
+}
+
+/// The error-controlled result converges as integrator_tolerance falls: 6 s of the default
+/// experiment (the doublet's first step at 2 s) at 0.1 s communication steps, against the
+/// fixed-step exponential method at a tenth of integrator_step (1e-3 s; its own error is 1e3
+/// times smaller than at 1e-2 s, order 3). The largest pitch-rate error falls as the
+/// tolerance falls from 1e-4 to 1e-8, down to the error of the fixed step at integrator_step
+/// (the shortest step the method takes; within 10 % of it at 1e-8) from more than 5 times it
+/// at 1e-4 (measured: 2.6e-6, 3.6e-7, 4.3e-8, 9.7e-9, 9.1e-9 rad/s at 1e-4..1e-8; the fixed
+/// step 9.9e-9).
+#[test]
+fn adaptive_result_converges_as_the_tolerance_falls() {
+    let q_of = |sc: &Scenario| -> Vec<f64> {
+        let mut sim = Simulation::new(DEFAULT_VEHICLE_JSON, sc, 0.0).expect("initialization");
+        (0..60)
+            .map(|k| {
+                let de = if k >= 20 { 1f64.to_radians() } else { 0.0 };
+                let inp = Inputs {
+                    delta_elevator: de,
+                    ..Inputs::default()
+                };
+                sim.do_step(k as f64 * 0.1, 0.1, &inp).expect("step");
+                sim.outputs().pitch_rate
+            })
+            .collect()
+    };
+    let reference = q_of(&scenario(6, H / 10.0, false));
+    let error = |q: Vec<f64>| {
+        q.iter()
+            .zip(&reference)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max)
+    };
+    let fixed = error(q_of(&scenario(6, H, false)));
+    let errors: Vec<f64> = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
+        .iter()
+        .map(|&tol| {
+            let mut sc = scenario(7, H, false);
+            sc.integrator_tolerance = tol;
+            error(q_of(&sc))
+        })
+        .collect();
+    let shown: Vec<String> = errors.iter().map(|d| format!("{d:.2e}")).collect();
+    println!("pitch-rate error at tolerances 1e-4..1e-8: {shown:?}; fixed step {fixed:.2e}");
+    for w in errors.windows(2) {
+        assert!(w[1] <= w[0] * 1.05, "{shown:?}");
+    }
+    assert!(errors[0] > 5.0 * fixed, "{shown:?}, fixed step {fixed:e}");
+    assert!(errors[4] < 1.1 * fixed, "{shown:?}, fixed step {fixed:e}");
 }
 
 /// Communication steps `from..to` with a held 0.2 deg elevator input.
@@ -276,28 +403,61 @@ fn repeat_exponential_integrator_restores_bit_for_bit() {
         delta_elevator: every_step(k),
         ..Inputs::default()
     };
-    for dynamic in [false, true] {
-        assert_restore_continues(&scenario(6, H, dynamic), held);
-        assert_restore_continues(&scenario(6, H, dynamic), changing);
+    for method in [6, 7] {
+        for dynamic in [false, true] {
+            assert_restore_continues(&scenario(method, H, dynamic), held);
+            assert_restore_continues(&scenario(method, H, dynamic), changing);
+        }
     }
+}
+
+/// The error-controlled steps' level and unequally spaced history are saved too: at 0.1 s
+/// communication steps (levels above 0) a restored run continues bit for bit, through an input
+/// step just after the restore.
+#[test]
+fn repeat_error_controlled_integrator_restores_bit_for_bit() {
+    let sc = scenario(7, H, false);
+    let input = |k: usize| Inputs {
+        delta_elevator: if k >= 25 { 1f64.to_radians() } else { 0.0 },
+        ..Inputs::default()
+    };
+    let steps = |from: usize, to: usize, sim: &mut Simulation| {
+        for k in from..to {
+            sim.do_step(k as f64 * 0.1, 0.1, &input(k)).expect("step");
+        }
+    };
+    let mut a = Simulation::new(DEFAULT_VEHICLE_JSON, &sc, 0.0).expect("initialization");
+    steps(0, 23, &mut a);
+    assert!(a.integrator_level() > 0, "level {}", a.integrator_level());
+    let mut saved = Words::default();
+    a.save(&mut saved).expect("save");
+    let mut b = Simulation::new(DEFAULT_VEHICLE_JSON, &sc, 0.0).expect("initialization");
+    b.restore(&mut Words::reading(&saved.words), &input(23))
+        .expect("restore");
+    steps(23, 40, &mut a);
+    steps(23, 40, &mut b);
+    assert_eq!(a.outputs(), b.outputs());
+    assert_eq!(a.state(), b.state());
 }
 
 /// Simulations with the exponential integrator on several threads are bit-identical to a
 /// serial run (the integrator keeps no shared state).
 #[test]
 fn repeat_exponential_integrator_is_bit_identical_on_threads() {
-    let sc = scenario(6, H, true);
-    let go = || {
-        let mut s = Simulation::new(DEFAULT_VEHICLE_JSON, &sc, 0.0).expect("initialization");
-        stepped(0, 60, &mut s);
-        s.state().to_vec()
-    };
-    let serial = go();
-    let parallel: Vec<Vec<f64>> = std::thread::scope(|scope| {
-        let hs: Vec<_> = (0..3).map(|_| scope.spawn(go)).collect();
-        hs.into_iter().map(|h| h.join().expect("thread")).collect()
-    });
-    for p in parallel {
-        assert_eq!(p, serial);
+    for method in [6, 7] {
+        let sc = scenario(method, H, true);
+        let go = || {
+            let mut s = Simulation::new(DEFAULT_VEHICLE_JSON, &sc, 0.0).expect("initialization");
+            stepped(0, 60, &mut s);
+            s.state().to_vec()
+        };
+        let serial = go();
+        let parallel: Vec<Vec<f64>> = std::thread::scope(|scope| {
+            let hs: Vec<_> = (0..3).map(|_| scope.spawn(go)).collect();
+            hs.into_iter().map(|h| h.join().expect("thread")).collect()
+        });
+        for p in parallel {
+            assert_eq!(p, serial);
+        }
     }
 }

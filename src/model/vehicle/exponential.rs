@@ -61,6 +61,52 @@ pub const STEP_REL_TOL: f64 = 1e-12;
 const JACOBIAN_REL_STEP: f64 = 2e-6;
 const JACOBIAN_FLOOR: f64 = 1.0;
 
+/// Longest step, as a multiple of the previous spacing, that the error-controlled steps take
+/// with the history (a level change doubles the step; a communication step shorter than the
+/// level's step shortens one; a longer ratio restarts).
+pub const MAX_STEP_RATIO: f64 = 2.5;
+
+/// Which previous points a step may use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Spacing {
+    /// Only points at the step's own spacing (the fixed-step method: its results do not depend
+    /// on earlier step lengths).
+    Equal,
+    /// Points at any spacing up to [`MAX_STEP_RATIO`] shorter (the error-controlled method).
+    Any,
+}
+
+/// The error estimate of a step of length h in the weighted norm: `c p(h)` with
+/// `p(h) = int_0^h s (s + a) (s + b) ds` (see [`EtdState::error_estimate`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ErrorPolynomial {
+    /// Weighted norm of the third divided difference of N (1/s^3 in the weights' units).
+    pub c: f64,
+    /// Time back to the previous point and to the one before it (s).
+    pub a: f64,
+    pub b: f64,
+}
+
+impl ErrorPolynomial {
+    /// The estimate for a step of length `h` (s).
+    pub fn at(&self, h: f64) -> f64 {
+        let (a, b) = (self.a, self.b);
+        self.c * h * h * (h * h / 4.0 + (a + b) * h / 3.0 + a * b / 2.0)
+    }
+}
+
+/// The Adams polynomial through N at 0, -r1 h, -(r1 + r2) h as weights of N_0, N_1, N_2:
+/// `h N'(0) ~ sum alpha_k N_k` and `h^2 N''(0) ~ sum beta_k N_k` (Newton's divided differences;
+/// for r1 = r2 = 1 exactly (1.5, -2, 0.5) and (1, -2, 1), the backward differences).
+fn adams_weights(r1: f64, r2: f64) -> ([f64; 3], [f64; 3]) {
+    let s = r1 + r2;
+    let d = [1.0 / (r1 * s), -(1.0 / r1 + 1.0 / r2) / s, 1.0 / (r2 * s)];
+    (
+        [1.0 / r1 + r1 * d[0], -1.0 / r1 + r1 * d[1], r1 * d[2]],
+        [2.0 * d[0], 2.0 * d[1], 2.0 * d[2]],
+    )
+}
+
 /// The integrator's own dynamic state: the linear part and the previous point (saved with the
 /// FMU state, so a restored run continues bit for bit).
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -75,24 +121,39 @@ pub struct EtdState {
     pub x_prev: Vec<f64>,
     pub f_prev: Vec<f64>,
     pub h_prev: f64,
-    /// The point before the previous one, one step `h_prev` earlier (empty when there is none
+    /// The point before the previous one, `h_prev2` before it (empty when there is none
     /// usable).
     pub x_prev2: Vec<f64>,
     pub f_prev2: Vec<f64>,
+    pub h_prev2: f64,
+    /// The point before that, `h_prev3` earlier still: with the three others it gives the
+    /// third divided difference of N, the error estimate of the error-controlled steps
+    /// (empty when there is none usable).
+    pub x_prev3: Vec<f64>,
+    pub f_prev3: Vec<f64>,
+    pub h_prev3: f64,
+    /// The error-controlled steps' level k (steps of about `integrator_step` 2^k) and the
+    /// steps taken at it since it last changed (see [`super::integrator`]).
+    pub level: u64,
+    pub level_steps: u64,
     /// The modal frequencies (rad/s) L was last marked stale for (set by the caller; see
     /// [`EtdState::modes_resolved`]).
     pub omega_ref: Vec<f64>,
 }
 
-/// phi1(hL), phi2(hL) and phi3(hL) for one step size and one L (derived from the state, so not
-/// saved), stored column-major: they are computed as the phi functions of (hL)^T, which are
-/// their transposes.
+/// phi1(hL), phi2(hL) and phi3(hL) for a few step sizes and one L (derived from the state, so
+/// not saved: they change the time a step takes, never its result), stored column-major: they
+/// are computed as the phi functions of (hL)^T, which are their transposes.
 #[derive(Debug, Clone, Default)]
 pub struct PhiCache {
-    h: f64,
+    /// The L of the slots.
     l: Vec<f64>,
-    /// phi_1..phi_3 of (hL)^T (and the workspace).
+    /// The computation's workspace (phi_1..phi_3 of (hL)^T).
     phi: phi::PhiWork,
+    /// One entry per step size, the least recently used replaced.
+    slots: Vec<PhiSlot>,
+    /// Counter of uses (for the replacement).
+    clock: u64,
     /// Scratch vectors of one step.
     a: Vec<f64>,
     fa: Vec<f64>,
@@ -104,6 +165,22 @@ pub struct PhiCache {
     fp: Vec<f64>,
     /// (h L)^T.
     hl_t: Vec<f64>,
+}
+
+/// Step sizes whose phi functions are kept: the error-controlled steps move between
+/// neighbouring levels, and a level change inside a communication step makes one odd step.
+const PHI_SLOTS: usize = 4;
+
+/// The phi functions of one step size.
+#[derive(Debug, Clone, Default)]
+struct PhiSlot {
+    /// The step (s); NaN when empty.
+    h: f64,
+    /// The clock at the last use.
+    used: u64,
+    p1: Vec<f64>,
+    p2: Vec<f64>,
+    p3: Vec<f64>,
 }
 
 impl EtdState {
@@ -137,10 +214,30 @@ impl EtdState {
     /// stays: a next step equal to it up to round-off takes it exactly ([`Self::step_for`]),
     /// so the cached phi functions stay valid.
     pub fn forget_history(&mut self) {
-        self.x_prev.clear();
-        self.f_prev.clear();
-        self.x_prev2.clear();
-        self.f_prev2.clear();
+        for v in [
+            &mut self.x_prev,
+            &mut self.f_prev,
+            &mut self.x_prev2,
+            &mut self.f_prev2,
+            &mut self.x_prev3,
+            &mut self.f_prev3,
+        ] {
+            v.clear();
+        }
+    }
+
+    /// Forgets the history and returns the error-controlled steps to level 0 (the shortest
+    /// step): f or the state jumped (an input, the gains, a new trim), so that the solution's
+    /// past says nothing about the step it needs now.
+    pub fn restart(&mut self) {
+        self.forget_history();
+        self.drop_to_level_0();
+    }
+
+    /// Returns the error-controlled steps to level 0, keeping the history.
+    pub fn drop_to_level_0(&mut self) {
+        self.level = 0;
+        self.level_steps = 0;
     }
 
     /// Moves the history onto new inputs: f at the previous points gains the jump
@@ -150,7 +247,7 @@ impl EtdState {
     /// step as O(h^2 |du|): the order of the restart it replaces, without its second
     /// evaluation.
     pub fn shift_history(&mut self, f_new: &[f64], f_old: &[f64]) {
-        for f in [&mut self.f_prev, &mut self.f_prev2] {
+        for f in [&mut self.f_prev, &mut self.f_prev2, &mut self.f_prev3] {
             if f.len() == f_new.len() && f.len() == f_old.len() {
                 for ((v, n), o) in f.iter_mut().zip(f_new).zip(f_old) {
                     *v += n - o;
@@ -164,51 +261,128 @@ impl EtdState {
         !self.x_prev.is_empty()
     }
 
-    /// The step to take for a requested step `h`: the previous step when `h` differs from it
+    /// The step to take for a requested step `h`: a previous spacing when `h` differs from it
     /// by round-off only (communication points summed in floating point), so that the history
-    /// and the cached matrix functions stay usable.
+    /// and the cached matrix functions stay usable (from saved values only, so that a restored
+    /// run takes the same steps).
     pub fn step_for(&self, h: f64) -> f64 {
-        if (h - self.h_prev).abs() <= STEP_REL_TOL * h {
-            self.h_prev
-        } else {
-            h
-        }
+        [self.h_prev, self.h_prev2, self.h_prev3]
+            .into_iter()
+            .find(|p| (h - p).abs() <= STEP_REL_TOL * h)
+            .unwrap_or(h)
     }
 
-    /// How many previous points at the spacing `h` a step from a state of length `n` can use.
-    fn usable_history(&self, h: f64, n: usize) -> usize {
-        if self.h_prev != h || self.x_prev.len() != n || self.f_prev.len() != n {
+    /// How many previous points a step of length `h` from a state of length `n` can use.
+    /// `Spacing::Equal`: only points at the spacing `h` (the fixed-step method); `Spacing::Any`:
+    /// points at spacings down to `h / MAX_STEP_RATIO` (the error-controlled method; a longer
+    /// step extrapolates the polynomial further than it is accurate).
+    fn usable_history(&self, h: f64, n: usize, spacing: Spacing) -> usize {
+        let held = |x: &Vec<f64>, f: &Vec<f64>| x.len() == n && f.len() == n;
+        let near = |a: f64, b: f64| match spacing {
+            Spacing::Equal => a == b,
+            Spacing::Any => a * MAX_STEP_RATIO >= b,
+        };
+        if !held(&self.x_prev, &self.f_prev) || !near(self.h_prev, h) {
             0
-        } else if self.x_prev2.len() != n || self.f_prev2.len() != n {
+        } else if !held(&self.x_prev2, &self.f_prev2) || !near(self.h_prev2, self.h_prev) {
             1
         } else {
             2
         }
     }
 
-    /// Shifts the history by one step: `x` (with `fx`) becomes the previous point.
+    /// Shifts the history by one step: `x` (with `fx`) becomes the previous point, `h` before
+    /// the new present point.
     fn push_history(&mut self, x: &[f64], fx: &[f64], h: f64) {
-        // All four buffers at full size from the first step on: the swaps below then never
+        // All six buffers at full size from the first step on: the swaps below then never
         // meet a vector that has to grow (no allocation in later steps).
         for v in [
             &mut self.x_prev,
             &mut self.f_prev,
             &mut self.x_prev2,
             &mut self.f_prev2,
+            &mut self.x_prev3,
+            &mut self.f_prev3,
         ] {
             v.reserve(x.len().saturating_sub(v.len()));
         }
+        std::mem::swap(&mut self.x_prev2, &mut self.x_prev3);
+        std::mem::swap(&mut self.f_prev2, &mut self.f_prev3);
         std::mem::swap(&mut self.x_prev, &mut self.x_prev2);
         std::mem::swap(&mut self.f_prev, &mut self.f_prev2);
-        if self.h_prev != h {
-            self.x_prev2.clear();
-            self.f_prev2.clear();
-        }
+        self.h_prev3 = self.h_prev2;
+        self.h_prev2 = self.h_prev;
         self.x_prev.clear();
         self.x_prev.extend_from_slice(x);
         self.f_prev.clear();
         self.f_prev.extend_from_slice(fx);
         self.h_prev = h;
+    }
+
+    /// The error-estimate of a step of length `h` from `x` (with `fx`), in the weighted norm
+    /// `max_i |e_i| inv_w_i`, as the polynomial `E p(h)` of the step: the next term of the
+    /// Adams polynomial, the cubic through N at the present and the three previous points,
+    /// integrated over the step (with phi_k(hL) ~ 1/k!, which over-estimates the stiff
+    /// components that e^(hL) damps): `e = c int_0^h s (s + a) (s + b) ds`, c the third
+    /// divided difference of N, a = `h_prev`, b = `h_prev + h_prev2`. For equal spacings
+    /// `e = 3/8 h dddN`, the error constant of the third-order Adams-Bashforth method
+    /// (Hairer, Norsett and Wanner, Solving ODEs I, sec. III.1). None without three previous
+    /// points.
+    pub fn error_estimate(
+        &self,
+        x: &[f64],
+        fx: &[f64],
+        inv_w: &[f64],
+        scratch: &mut PhiCache,
+    ) -> Option<ErrorPolynomial> {
+        let n = x.len();
+        let held = [
+            (&self.x_prev, &self.f_prev),
+            (&self.x_prev2, &self.f_prev2),
+            (&self.x_prev3, &self.f_prev3),
+        ]
+        .iter()
+        .all(|(x, f)| x.len() == n && f.len() == n);
+        if !held || self.l.len() != n * n || inv_w.len() != n {
+            return None;
+        }
+        let (h1, h2, h3) = (self.h_prev, self.h_prev2, self.h_prev3);
+        // Newton's divided differences at t = 0, -h1, -(h1 + h2), -(h1 + h2 + h3): the weights
+        // of N_0..N_3 in N[0, 1, 2, 3].
+        let (d01, d12, d23) = (1.0 / h1, 1.0 / h2, 1.0 / h3);
+        let (s02, s13, s03) = (h1 + h2, h2 + h3, h1 + h2 + h3);
+        let dd012 = [d01 / s02, -(d01 + d12) / s02, d12 / s02, 0.0];
+        let dd123 = [0.0, d12 / s13, -(d12 + d23) / s13, d23 / s13];
+        let w: [f64; 4] = std::array::from_fn(|k| (dd012[k] - dd123[k]) / s03);
+        let (dx, df) = (&mut scratch.v1, &mut scratch.v2);
+        dx.resize(n, 0.0);
+        df.resize(n, 0.0);
+        let pts = [
+            (x, fx),
+            (&self.x_prev[..], &self.f_prev[..]),
+            (&self.x_prev2[..], &self.f_prev2[..]),
+            (&self.x_prev3[..], &self.f_prev3[..]),
+        ];
+        for i in 0..n {
+            dx[i] = pts.iter().zip(&w).map(|((x, _), w)| w * x[i]).sum();
+            df[i] = pts.iter().zip(&w).map(|((_, f), w)| w * f[i]).sum();
+        }
+        // c = DD(f) - L DD(x), weighted
+        let mut norm = 0.0f64;
+        for (i, row) in self.l.chunks_exact(n).enumerate() {
+            let lx: f64 = row.iter().zip(dx.iter()).map(|(l, v)| l * v).sum();
+            let e = ((df[i] - lx) * inv_w[i]).abs();
+            norm = if e.is_nan() {
+                f64::INFINITY
+            } else {
+                norm.max(e)
+            };
+        }
+        Some(ErrorPolynomial {
+            c: norm,
+            a: h1,
+            b: h1 + h2,
+        })
     }
 
     fn needs_refresh(&self, x: &[f64]) -> bool {
@@ -254,8 +428,22 @@ impl EtdState {
 }
 
 impl PhiCache {
-    /// phi1(hL), phi2(hL), phi3(hL), column-major ([`phi::phi_functions_into`] of (hL)^T).
-    fn ensure(&mut self, h: f64, l: &[f64], n: usize) -> ModelResult<()> {
+    /// The slot holding phi1(hL), phi2(hL), phi3(hL), column-major ([`phi::phi_functions_into`]
+    /// of (hL)^T), computed when no slot holds them.
+    fn ensure(&mut self, h: f64, l: &[f64], n: usize) -> ModelResult<usize> {
+        let nn = n * n;
+        if self.slots.len() != PHI_SLOTS || self.slots.iter().any(|s| s.p1.capacity() < nn) {
+            // all slots at full size at once (no allocation in later steps)
+            self.slots = (0..PHI_SLOTS)
+                .map(|_| PhiSlot {
+                    h: f64::NAN,
+                    used: 0,
+                    p1: Vec::with_capacity(nn),
+                    p2: Vec::with_capacity(nn),
+                    p3: Vec::with_capacity(nn),
+                })
+                .collect();
+        }
         // bitwise equality, without early exit (vectorizes; 225 entries each step)
         let same_l = self.l.len() == l.len()
             && self
@@ -264,9 +452,29 @@ impl PhiCache {
                 .zip(l)
                 .fold(0, |d, (a, b)| d | (a.to_bits() ^ b.to_bits()))
                 == 0;
-        if self.h == h && same_l && self.phi.p1.len() == n * n {
-            return Ok(());
+        if !same_l {
+            self.slots.iter_mut().for_each(|s| s.h = f64::NAN);
+            self.l.clear();
+            self.l.extend_from_slice(l);
         }
+        self.clock += 1;
+        let found = self.slots.iter().position(|s| s.h == h && s.p1.len() == nn);
+        let k = match found {
+            Some(k) => k,
+            None => {
+                let k = (0..PHI_SLOTS)
+                    .min_by_key(|&k| self.slots[k].used)
+                    .unwrap_or(0);
+                self.compute(h, l, n, k)?;
+                k
+            }
+        };
+        self.slots[k].used = self.clock;
+        Ok(k)
+    }
+
+    /// Computes the phi functions of h L into slot `k`.
+    fn compute(&mut self, h: f64, l: &[f64], n: usize, k: usize) -> ModelResult<()> {
         self.hl_t.resize(n * n, 0.0);
         for (j, row) in l.chunks_exact(n).enumerate() {
             for (i, v) in row.iter().enumerate() {
@@ -274,19 +482,26 @@ impl PhiCache {
             }
         }
         let w = &mut self.phi;
+        let slot = &mut self.slots[k];
+        slot.h = f64::NAN; // overwritten below: matches no step until complete
         let finite = phi::phi_functions_into(&self.hl_t, n, w)
             && [&w.p1, &w.p2, &w.p3]
                 .iter()
                 .all(|p| p.iter().all(|v| v.is_finite()));
         if !finite {
-            self.l.clear(); // the functions were overwritten: no (h, L) matches them now
             return Err(ModelError::NoConvergence(
                 "exponential integrator: phi functions of the Jacobian are not finite".into(),
             ));
         }
-        self.h = h;
-        self.l.clear();
-        self.l.extend_from_slice(l);
+        for (to, from) in [
+            (&mut slot.p1, &w.p1),
+            (&mut slot.p2, &w.p2),
+            (&mut slot.p3, &w.p3),
+        ] {
+            to.clear();
+            to.extend_from_slice(from);
+        }
+        slot.h = h;
         Ok(())
     }
 }
@@ -309,12 +524,14 @@ fn sum_products<const K: usize>(out: &mut [f64], p: [&[f64]; K], v: [&[f64]; K])
     }
 }
 
-/// One step of length `h` from `x` (with `fx` = f(x)) into `x_new`; uses and updates the
-/// previous points of `st`. `f` is evaluated once (ETD2, ETD3) or twice (ETD2RK, one of them
-/// in the caller's next step).
+/// One step of length `h` from `x` (with `fx` = f(x)) into `x_new`; uses the previous points
+/// of `st` that `spacing` admits and updates them. `f` is evaluated once (ETD2, ETD3) or
+/// twice (ETD2RK, one of them in the caller's next step).
+#[allow(clippy::too_many_arguments)] // the step, its state and its scratch, kept apart for the borrows
 pub fn step(
     st: &mut EtdState,
     cache: &mut PhiCache,
+    spacing: Spacing,
     h: f64,
     x: &[f64],
     fx: &[f64],
@@ -325,15 +542,9 @@ pub fn step(
     if st.needs_refresh(x) {
         st.refresh(x, fx, f, cache)?;
     }
-    cache.ensure(h, &st.l, n)?;
+    let k = cache.ensure(h, &st.l, n)?;
     let PhiCache {
-        phi:
-            phi::PhiWork {
-                p1: phi1,
-                p2: phi2,
-                p3: phi3,
-                ..
-            },
+        slots,
         a,
         fa,
         v1,
@@ -342,18 +553,27 @@ pub fn step(
         acc,
         ..
     } = cache;
+    let PhiSlot {
+        p1: phi1,
+        p2: phi2,
+        p3: phi3,
+        ..
+    } = &slots[k];
     for v in [&mut *a, &mut *fa, &mut *v1, &mut *v2, &mut *v3, &mut *acc] {
         v.resize(n, 0.0);
     }
     let (x1, f1, x2, f2) = (&st.x_prev, &st.f_prev, &st.x_prev2, &st.f_prev2);
-    match st.usable_history(h, n) {
+    match st.usable_history(h, n, spacing) {
         2 => {
-            // dx, df: the combination of dN + ddN/2 (backward differences at x); ddx, ddf: ddN
+            // dx, df: the combination of h N'(0) (backward differences at x, in steps of h);
+            // ddx, ddf: that of h^2 N''(0); x+ = x + h [phi1 f(x) + phi2 h N' + phi3 h^2 N'']
+            // with the L parts taken out (module doc)
+            let (wa, wb) = adams_weights(st.h_prev / h, st.h_prev2 / h);
             for i in 0..n {
-                let dx = 1.5 * x[i] - 2.0 * x1[i] + 0.5 * x2[i];
-                let ddx = x[i] - 2.0 * x1[i] + x2[i];
-                let df = 1.5 * fx[i] - 2.0 * f1[i] + 0.5 * f2[i];
-                let ddf = fx[i] - 2.0 * f1[i] + f2[i];
+                let dx = wa[0] * x[i] + wa[1] * x1[i] + wa[2] * x2[i];
+                let ddx = wb[0] * x[i] + wb[1] * x1[i] + wb[2] * x2[i];
+                let df = wa[0] * fx[i] + wa[1] * f1[i] + wa[2] * f2[i];
+                let ddf = wb[0] * fx[i] + wb[1] * f1[i] + wb[2] * f2[i];
                 v1[i] = h * fx[i] - dx;
                 v2[i] = h * df - ddx;
                 v3[i] = h * ddf;
@@ -365,10 +585,11 @@ pub fn step(
             }
         }
         1 => {
+            let c = h / st.h_prev;
             for i in 0..n {
-                let dx = x[i] - x1[i];
+                let dx = c * (x[i] - x1[i]);
                 v1[i] = h * fx[i] - dx;
-                v2[i] = h * (fx[i] - f1[i]);
+                v2[i] = h * (c * (fx[i] - f1[i]));
                 a[i] = dx;
             }
             sum_products(acc, [phi1, phi2], [v1, v2]);
@@ -403,6 +624,118 @@ pub fn step(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A test problem of three states, x = (1, 0, y) with f = (0, 0, lambda y + g(t)): the
+    /// first two are constant (the airspeed entry does not move, so L is never refreshed), and
+    /// N = f - L x = g(t) for L = diag(0, 0, lambda). The history holds the exact solution `y`
+    /// at the times `ts` (newest first); returns the state, with x and f at `ts[0]`.
+    fn history_of(
+        lambda: f64,
+        y: impl Fn(f64) -> f64,
+        g: impl Fn(f64) -> f64,
+        ts: &[f64],
+    ) -> (EtdState, Vec<f64>, Vec<f64>) {
+        let point = |t: f64| (vec![1.0, 0.0, y(t)], vec![0.0, 0.0, lambda * y(t) + g(t)]);
+        let mut st = EtdState {
+            l: vec![0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, lambda],
+            x_ref: vec![1.0, 0.0, 0.0],
+            ..Default::default()
+        };
+        for k in (1..ts.len()).rev() {
+            let (x, f) = point(ts[k]);
+            st.push_history(&x, &f, ts[k - 1] - ts[k]);
+        }
+        let (x, f) = point(ts[0]);
+        (st, x, f)
+    }
+
+    /// One step of length `h` from the end of the history: the new y.
+    fn step_y(st: &mut EtdState, x: &[f64], f: &[f64], h: f64) -> f64 {
+        let mut cache = PhiCache::default();
+        let mut out = vec![0.0; 3];
+        let mut no_eval = |_: &[f64], _: &mut [f64]| -> ModelResult<()> {
+            panic!("a step with history evaluates nothing")
+        };
+        step(
+            st,
+            &mut cache,
+            Spacing::Any,
+            h,
+            x,
+            f,
+            &mut out,
+            &mut no_eval,
+        )
+        .expect("step");
+        out[2]
+    }
+
+    /// The unequally spaced Adams polynomial is exact for a quadratic N, stiff or not: with
+    /// g = q0 + q1 t + q2 t^2 the exact y is the polynomial particular solution, and one step
+    /// after spacings of 0.02, 0.01, 0.04 s (a level up, a level down) matches it to round-off
+    /// (relative 1e-12), and the error estimate (the third divided difference) is round-off.
+    #[test]
+    fn analytic_unequal_spacing_is_exact_for_quadratic_n() {
+        let (q0, q1, q2) = (0.3, -1.2, 2.5);
+        for lambda in [-0.7, -200.0] {
+            let p2 = -q2 / lambda;
+            let p1 = (2.0 * p2 - q1) / lambda;
+            let p0 = (p1 - q0) / lambda;
+            let y = |t: f64| p0 + p1 * t + p2 * t * t;
+            let g = |t: f64| q0 + q1 * t + q2 * t * t;
+            let ts = [0.5, 0.48, 0.47, 0.43];
+            for h in [0.01, 0.02, 0.04] {
+                let (mut st, x, f) = history_of(lambda, y, g, &ts);
+                let e = st.error_estimate(&x, &f, &[0.0, 0.0, 1.0], &mut PhiCache::default());
+                let e = e.expect("three previous points").at(h);
+                let got = step_y(&mut st, &x, &f, h);
+                let want = y(ts[0] + h);
+                assert!(
+                    ((got - want) / want).abs() < 1e-12,
+                    "lambda {lambda}, h {h}: {got} against {want}"
+                );
+                assert!(e < 1e-9 * want.abs(), "estimate {e:e}");
+            }
+        }
+    }
+
+    /// The error estimate tracks the true local error of a step: g = sin(omega t), y the exact
+    /// periodic solution, history at equal spacings and after a level change (spacings h/2)
+    /// and a level drop (spacings 2h); the estimate (the next Adams term) matches the error of
+    /// the step from the exact history to within 25 % for omega h <= 0.1 (the neglected terms
+    /// are of relative order omega h and lambda h), and both grow as h^4 (a factor 16 per
+    /// level, within 20 %).
+    #[test]
+    fn analytic_error_estimate_tracks_the_local_error() {
+        let (lambda, omega) = (-0.5f64, 2.0f64);
+        let d = lambda * lambda + omega * omega;
+        let y = |t: f64| (-lambda * (omega * t).sin() - omega * (omega * t).cos()) / d;
+        let g = |t: f64| (omega * t).sin();
+        let t0 = 1.3;
+        let mut last: Option<(f64, f64)> = None;
+        for h in [0.0125, 0.025, 0.05] {
+            for spacing in [1.0, 0.5, 2.0] {
+                let hp = spacing * h;
+                let ts = [t0, t0 - hp, t0 - 2.0 * hp, t0 - 3.0 * hp];
+                let (mut st, x, f) = history_of(lambda, y, g, &ts);
+                let e = st.error_estimate(&x, &f, &[0.0, 0.0, 1.0], &mut PhiCache::default());
+                let e = e.expect("three previous points").at(h);
+                let err = (step_y(&mut st, &x, &f, h) - y(t0 + h)).abs();
+                assert!(
+                    (e / err - 1.0).abs() < 0.25,
+                    "h {h}, spacing {hp}: estimate {e:e}, error {err:e}"
+                );
+                if spacing == 1.0 {
+                    if let Some((e0, err0)) = last {
+                        for r in [e / e0, err / err0] {
+                            assert!((r / 16.0 - 1.0).abs() < 0.2, "growth {r} per level");
+                        }
+                    }
+                    last = Some((e, err));
+                }
+            }
+        }
+    }
 
     /// A re-solution always ends the history; it marks L stale only once a frequency has moved
     /// by more than REFRESH_OMEGA_REL from the ones L was last refreshed for (also for a

@@ -1,8 +1,25 @@
 //! Integration of the fast state between two times: fixed-step Runge-Kutta sub-steps of equal
-//! length that land exactly on the end time, or error-controlled Dormand-Prince 5(4) steps.
-//! The derivative is a closure, so the integrators know nothing of the vehicle.
+//! length that land exactly on the end time, error-controlled Dormand-Prince 5(4) steps, or
+//! exponential steps, fixed or error-controlled. The derivative is a closure, so the
+//! integrators know nothing of the vehicle.
+//!
+//! The error-controlled exponential steps ([`Integrator::AdaptiveExponential`]) take their
+//! length from a ladder `h_k = integrator_step 2^k`, k = 0..K, `h_K <= integrator_max_step`,
+//! each shortened to the equal steps that land on the end of the interval (a communication
+//! point or a slow-model update). Before each step the local error of a step of each length
+//! is estimated from what the history already holds (the third divided difference of N,
+//! [`EtdState::error_estimate`]: no evaluation, no rejected steps) in the norm
+//! `max_i |e_i| / (tolerance scale_i)`: the level drops to the longest step within the
+//! tolerance as soon as its own step exceeds it, and rises by one after [`LEVEL_HOLD_STEPS`]
+//! steps at a level when the next level's step stays within [`LEVEL_UP_MARGIN`] of it (a
+//! factor 2 of hysteresis: the estimate grows with h^4, 16 per level). Level 0 is the
+//! fixed-step method's step, so the error-controlled method is never less accurate than it
+//! where the solution is not smooth; an input change returns it to level 0 (the caller, with
+//! [`EtdState::restart`] or [`EtdState::drop_to_level_0`]). The steps use the history at any
+//! spacing (the Adams polynomial through unequally spaced points), so a level change costs
+//! nothing but the phi functions of the new step, which [`PhiCache`] keeps for a few step sizes.
 
-use super::exponential::{self, EtdState, PhiCache};
+use super::exponential::{self, EtdState, PhiCache, Spacing};
 pub use super::options::Integrator;
 use crate::model::dynamics::{dp45_factor, dp45_trial, rk_step, substeps, DpWork, RkWork};
 use crate::model::error::{ModelError, ModelResult};
@@ -11,6 +28,15 @@ use crate::model::error::{ModelError, ModelResult};
 pub const ADAPTIVE_MIN_STEP_S: f64 = 1e-9;
 /// Two times closer than this fraction of the time scale are the same time.
 pub const EVENT_TIME_REL_TOL: f64 = 1e-9;
+
+/// Steps at a level before the error-controlled exponential method may rise to the next (the
+/// history then spans the new spacing).
+pub const LEVEL_HOLD_STEPS: u64 = 4;
+/// The next level's estimated error, as a fraction of the tolerance, below which the level
+/// rises.
+pub const LEVEL_UP_MARGIN: f64 = 0.5;
+/// Most levels of the ladder (2^40 integrator steps: beyond any communication step).
+const MAX_LEVELS: u64 = 40;
 
 /// A step that could not be completed: the state is left at the last good sub-step.
 #[derive(Debug, Clone, PartialEq)]
@@ -46,6 +72,10 @@ pub struct IntegratorWork {
     /// dx/dt at the start of an exponential step, and its matrix functions.
     fx: Vec<f64>,
     phi: PhiCache,
+    /// Scale of each state entry in the error norm of the error-controlled exponential steps
+    /// (its unit; 0 or infinite: not controlled), and 1 / (tolerance scale).
+    pub error_scales: Vec<f64>,
+    inv_w: Vec<f64>,
 }
 
 impl Integrator {
@@ -99,6 +129,13 @@ impl Integrator {
                 adaptive(tolerance, h_max_s, t_b, s, work, f)
             }
             Integrator::Exponential => exponential_steps(h_max_s, t_b, s, first, work, f),
+            Integrator::AdaptiveExponential {
+                tolerance,
+                max_step_s,
+            } => {
+                let ladder = Ladder::new(h_max_s, max_step_s);
+                adaptive_exponential_steps(tolerance, ladder, t_b, s, first, work, f)
+            }
         }
     }
 }
@@ -196,6 +233,7 @@ fn exponential_steps(
         exponential::step(
             &mut s.etd,
             &mut work.phi,
+            Spacing::Equal,
             hs,
             &s.x,
             &work.fx,
@@ -211,6 +249,128 @@ fn exponential_steps(
         }
     }
     Ok(())
+}
+
+/// The step lengths of the error-controlled exponential steps: `h0 2^k`, k = 0..=top.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ladder {
+    pub h0: f64,
+    pub top: u64,
+}
+
+impl Ladder {
+    /// The ladder from `h0` (integrator_step) up to `max_step` (integrator_max_step; below
+    /// `h0`, the ladder is `h0` alone).
+    pub fn new(h0: f64, max_step: f64) -> Ladder {
+        let mut top = 0;
+        while top < MAX_LEVELS && h0 * 2f64.powi(top as i32 + 1) <= max_step * (1.0 + 1e-12) {
+            top += 1;
+        }
+        Ladder { h0, top }
+    }
+
+    /// The step of level `k` over the remaining `rem` (s): equal steps of at most `h0 2^k` that
+    /// land on its end, and how many.
+    fn step(&self, k: u64, rem: f64, etd: &EtdState) -> (usize, f64) {
+        let n = substeps(rem, self.h0 * 2f64.powi(k as i32));
+        (n, etd.step_for(rem / n as f64))
+    }
+}
+
+/// The level of the next error-controlled step from the estimate `e` (None: no estimate yet,
+/// the level stays): the longest step within the tolerance below a level whose step exceeds
+/// it; one level up when the next level's step is within `LEVEL_UP_MARGIN` of it after
+/// `LEVEL_HOLD_STEPS` steps and is longer.
+fn choose_level(
+    ladder: &Ladder,
+    rem: f64,
+    etd: &mut EtdState,
+    e: Option<exponential::ErrorPolynomial>,
+) {
+    let Some(e) = e else { return };
+    let at = |k: u64, etd: &EtdState| e.at(ladder.step(k, rem, etd).1);
+    let k0 = etd.level.min(ladder.top);
+    let mut k = k0;
+    while k > 0 && at(k, etd) > 1.0 {
+        k -= 1;
+    }
+    if k == k0
+        && k < ladder.top
+        && etd.level_steps >= LEVEL_HOLD_STEPS
+        && at(k + 1, etd) <= LEVEL_UP_MARGIN
+        && ladder.step(k + 1, rem, etd).1 > ladder.step(k, rem, etd).1
+    {
+        k += 1;
+    }
+    if k != etd.level {
+        etd.level = k;
+        etd.level_steps = 0;
+    }
+}
+
+/// Error-controlled exponential steps to `t_b` (see the module doc). Without `first` the
+/// history is forgotten, as for the fixed steps; the level stays.
+fn adaptive_exponential_steps(
+    tolerance: f64,
+    ladder: Ladder,
+    t_b: f64,
+    s: &mut FastState,
+    first: Option<&[f64]>,
+    work: &mut IntegratorWork,
+    mut f: impl FnMut(&[f64], &mut [f64]) -> ModelResult<()>,
+) -> Result<(), StepFailure> {
+    let len = s.x.len();
+    work.fx.resize(len, 0.0);
+    work.trial.resize(len, 0.0);
+    work.inv_w.resize(len, 0.0);
+    for (i, w) in work.inv_w.iter_mut().enumerate() {
+        let scale = work.error_scales.get(i).copied().unwrap_or(0.0);
+        *w = if scale > 0.0 && scale.is_finite() {
+            1.0 / (tolerance * scale)
+        } else {
+            0.0
+        };
+    }
+    let fail = |t_last_good_s, error| StepFailure {
+        t_last_good_s,
+        error,
+    };
+    let mut t = s.t_s;
+    match first {
+        Some(d) if d.len() == len => work.fx.copy_from_slice(d),
+        _ => {
+            s.etd.forget_history();
+            f(&s.x, &mut work.fx).map_err(|e| fail(t, e))?;
+        }
+    }
+    loop {
+        let rem = t_b - t;
+        let e = s
+            .etd
+            .error_estimate(&s.x, &work.fx, &work.inv_w, &mut work.phi);
+        choose_level(&ladder, rem, &mut s.etd, e);
+        let (n, hs) = ladder.step(s.etd.level.min(ladder.top), rem, &s.etd);
+        exponential::step(
+            &mut s.etd,
+            &mut work.phi,
+            Spacing::Any,
+            hs,
+            &s.x,
+            &work.fx,
+            &mut work.trial,
+            &mut f,
+        )
+        .and_then(|_| check_finite(&work.trial))
+        .map_err(|e| fail(t, e))?;
+        s.etd.level_steps = s.etd.level_steps.saturating_add(1);
+        s.x.copy_from_slice(&work.trial);
+        t = if n == 1 { t_b } else { t + hs };
+        s.t_s = t;
+        if n == 1 {
+            return Ok(());
+        }
+        f(&s.x, &mut work.fx).map_err(|e| fail(t, e))?;
+    }
 }
 
 /// A state entry that became NaN or infinite ends the step.

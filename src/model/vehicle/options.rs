@@ -27,24 +27,37 @@ pub enum Integrator {
     /// [`super::exponential`]): the linear part of a Jacobian integrated exactly, equal steps
     /// of at most `Options::step_s` (code 6).
     Exponential,
+    /// The same method with error control (code 7): steps of about `Options::step_s` 2^k,
+    /// never shorter than the fixed method's and at most `max_step_s`, the level k chosen from
+    /// the estimated local error against `tolerance` ([`super::integrator`]).
+    AdaptiveExponential { tolerance: f64, max_step_s: f64 },
 }
 
 impl Integrator {
     /// The FMU codes of `integrator_method`, with their meaning (for messages and docs).
-    pub const CODES: &'static str =
-        "2 (midpoint), 4 (classical Runge-Kutta), 5 (Dormand-Prince 5(4)) or 6 (exponential)";
+    pub const CODES: &'static str = "2 (midpoint), 4 (classical Runge-Kutta), 5 (Dormand-Prince \
+         5(4)), 6 (exponential, fixed step) or 7 (exponential, error-controlled)";
 
-    /// The method of FMU code `code` (the tolerance, checked whatever the code, is used by code
-    /// 5 only).
-    pub fn from_code(code: i32, tolerance: f64) -> ModelResult<Integrator> {
+    /// The method of FMU code `code` (the tolerance and the longest step, checked whatever the
+    /// code, are used by codes 5 and 7, and 7, only).
+    pub fn from_code(code: i32, tolerance: f64, max_step_s: f64) -> ModelResult<Integrator> {
         if !(tolerance > 0.0 && tolerance < 1.0) {
             return Err(ModelError::InvalidInput(format!(
                 "integrator_tolerance must be within (0, 1), not {tolerance}"
             )));
         }
+        if !(max_step_s.is_finite() && max_step_s > 0.0) {
+            return Err(ModelError::InvalidInput(format!(
+                "integrator_max_step must be positive and finite, not {max_step_s}"
+            )));
+        }
         match code {
             5 => Ok(Integrator::DormandPrince45 { tolerance }),
             6 => Ok(Integrator::Exponential),
+            7 => Ok(Integrator::AdaptiveExponential {
+                tolerance,
+                max_step_s,
+            }),
             n => RungeKutta::of_order(n)
                 .map(Integrator::Fixed)
                 .ok_or_else(|| {
@@ -158,7 +171,11 @@ impl Options {
                 diffuser_area_ratio: s.reference_diffuser_area_ratio,
                 fuel_fraction: s.initial_fuel_fraction,
             },
-            integrator: Integrator::from_code(s.integrator_method, s.integrator_tolerance)?,
+            integrator: Integrator::from_code(
+                s.integrator_method,
+                s.integrator_tolerance,
+                s.integrator_max_step,
+            )?,
             step_s: s.integrator_step,
             thermal_interval_s: s.thermal_update_interval,
             structure_interval_s: s.structure_update_interval,

@@ -258,6 +258,7 @@ impl Simulation {
             let eq = sim.vehicle.duct_equilibrium(&sim.slow, x, &ctl)?;
             sim.state.fast.x[r].copy_from_slice(&eq);
         }
+        sim.ws.integrator.error_scales = error_scales(&layout, &sim.state.fast.x);
         sim.update_outputs(&Inputs::default())?;
         sim.events.push((
             EventLevel::Info,
@@ -321,6 +322,12 @@ impl Simulation {
         &self.state.fast.x
     }
 
+    /// The error-controlled exponential integrator's level k (its steps about
+    /// `integrator_step` 2^k; 0 for the other methods).
+    pub fn integrator_level(&self) -> u64 {
+        self.state.fast.etd.level
+    }
+
     /// Whether this simulation was built for `s` (every parameter but the tunable ones equal):
     /// a saved state can then be restored into it.
     pub fn built_for(&self, s: &Scenario) -> bool {
@@ -355,7 +362,7 @@ impl Simulation {
         let gains = gains_of(&t);
         if gains != self.law.gains {
             // f jumps with the control law: the multistep history ends here
-            self.state.fast.etd.forget_history();
+            self.state.fast.etd.restart();
             self.ws.held_valid = false;
         }
         self.law.gains = gains;
@@ -433,6 +440,8 @@ impl Simulation {
             // stage, which a read of the outputs after the change may already have made);
             // without it the multistep history ends here.
             let etd = &mut self.state.fast.etd;
+            // the error-controlled steps start again from the shortest step
+            etd.drop_to_level_0();
             if self.ws.held_valid && etd.has_history() {
                 if !cached {
                     let x = &self.state.fast.x;
@@ -639,11 +648,29 @@ impl Simulation {
             self.state.fast.x[e] = 0.0;
         }
         // the state jumped: the multistep history does not belong to it
-        self.state.fast.etd.forget_history();
+        self.state.fast.etd.restart();
         self.ws.held_valid = false;
         self.ws.first_inputs = None;
         self.update_outputs(&Inputs::default())
     }
+}
+
+/// The scale of each state entry in the error norm of the error-controlled exponential steps:
+/// the local error of a step is held below `integrator_tolerance` times it. An absolute 1 in
+/// the entry's SI unit (m/s, m, rad, rad/s, the modal coordinates and rates, kg/m of fuel, the
+/// autopilot's integrals), as the Dormand-Prince method's absolute tolerance, with two
+/// exceptions: the range, which nothing depends on and which grows without bound, is not
+/// controlled, and the duct states of the dynamic engine (kg/m^3, kg/(s m), kg K/m^3, orders
+/// of magnitude apart) are controlled relative to their values `x0` at the start.
+fn error_scales(layout: &Layout, x0: &[f64]) -> Vec<f64> {
+    let mut s = vec![1.0; layout.len()];
+    s[Layout::RANGE] = 0.0;
+    if let Some(duct) = layout.duct() {
+        for i in duct {
+            s[i] = x0[i].abs();
+        }
+    }
+    s
 }
 
 /// Whether `a` and `b` hold the same values to the bit (an input is the same only if it is

@@ -7,7 +7,7 @@ use super::integrator::FastState;
 
 /// Version of the field list below; the FMU state format carries it. Bump it whenever
 /// [`DynamicState::fields`] changes.
-pub const STATE_FIELDS_VERSION: u64 = 9;
+pub const STATE_FIELDS_VERSION: u64 = 10;
 
 /// Everything that evolves in time; the rest of the simulation is fixed once it is built or
 /// derived from this (the eigen-solution is re-solved from `models` on restore).
@@ -61,6 +61,12 @@ impl DynamicState {
         io.f64(&mut e.h_prev)?;
         io.f64s(&mut e.x_prev2)?;
         io.f64s(&mut e.f_prev2)?;
+        io.f64(&mut e.h_prev2)?;
+        io.f64s(&mut e.x_prev3)?;
+        io.f64s(&mut e.f_prev3)?;
+        io.f64(&mut e.h_prev3)?;
+        io.u64(&mut e.level)?;
+        io.u64(&mut e.level_steps)?;
         io.f64s(&mut e.omega_ref)?;
         io.f64(&mut m.t0_s)?;
         io.u64(&mut m.thermal_k)?;
