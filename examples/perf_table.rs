@@ -7,7 +7,8 @@
 //! Also: the cost of one derivative evaluation (in-process, at the trim), the per-evaluation
 //! cost against the retained modes (1 to 10) and the cost of a 1 s TPS step against the nodes per
 //! layer (32 to 256), each with its fitted exponent, and the machine (CPU model, logical cores);
-//! the wall time of a two-hour cruise (1 s communication steps, one run); and the 0.01 s rows
+//! the wall time of a two-hour cruise (1 s communication steps, one run, with the default and
+//! with the fixed-step exponential method); and the 0.01 s rows
 //! again with an elevator input that changes at every step (a sine on the doublet, as a
 //! controller in the loop makes it), against RK4 at the reference step with the same input.
 //! The README's "Performance" table is this program's output.
@@ -28,9 +29,8 @@ use HypersonicVehicle::model::vehicle::plant::{
 use HypersonicVehicle::model::vehicle::{default_scenario, Inputs, Simulation};
 
 const STOP_S: f64 = 20.0;
-/// The long cruise (s), and the longer integrator step it is also timed with (s).
+/// The long cruise (s).
 const CRUISE_S: f64 = 7200.0;
-const CRUISE_LONG_STEP_S: f64 = 0.05;
 const REFERENCE_STEP_S: f64 = 5e-4;
 const COMPARED: [&str; 6] = [
     "velocity",
@@ -43,6 +43,9 @@ const COMPARED: [&str; 6] = [
 
 /// Classical Runge-Kutta's `integrator_method` (the reference, and an option).
 const RK4: i32 = 4;
+/// The fixed-step exponential method's `integrator_method` (an option; the default before the
+/// error-controlled one, method 7).
+const FIXED_EXPONENTIAL: i32 = 6;
 
 /// The elevator input of the experiment: the doublet, plus (`every_step`) a 0.2 deg, 0.5 Hz
 /// sine sampled at every communication point, an input that changes at every step as a
@@ -305,19 +308,20 @@ fn main() {
     println!("; fitted exponent {:.2}", exponent(&tps));
     println!();
     let (cruise_s, track) = cruise(None);
-    let (cruise_long, track_long) = cruise(Some(CRUISE_LONG_STEP_S));
+    let (cruise_fixed, track_fixed) = cruise(Some(FIXED_EXPONENTIAL));
     let worst = |i: usize| {
         track
             .iter()
-            .zip(&track_long)
+            .zip(&track_fixed)
             .map(|(a, b)| (a[i] - b[i]).abs())
             .fold(0.0, f64::max)
     };
     println!(
         "* two-hour cruise (the default scenario at constant mass, autopilot on, 1 s communication \
-         steps, in process, one run each): {cruise_s:.1} s at the default integrator_step; \
-         {cruise_long:.1} s at integrator_step {CRUISE_LONG_STEP_S} s, which differs from the \
-         default by at most {:.1e} in Mach, {:.2} m in altitude, {:.1e} rad/s in omega_1",
+         steps, in process, one run each): {cruise_s:.1} s at the default settings; \
+         {cruise_fixed:.1} s with the fixed-step exponential method (integrator_method \
+         {FIXED_EXPONENTIAL}) at the default integrator_step, which differs from the default by \
+         at most {:.1e} in Mach, {:.1e} m in altitude, {:.1e} rad/s in omega_1",
         worst(0),
         worst(1),
         worst(2)
@@ -332,14 +336,14 @@ fn main() {
     println!("|---|---|---|{}", "---|".repeat(COMPARED.len()));
     for (h, method) in [0.005, 0.01, 0.02, 0.05, 0.1]
         .into_iter()
-        .flat_map(|h| [(h, None), (h, Some(RK4))])
+        .flat_map(|h| [(h, None), (h, Some(FIXED_EXPONENTIAL)), (h, Some(RK4))])
     {
         timed_row(h, method, false, &reference, &excursion);
     }
     // An input changing at every step, against RK4 at the reference step with the same input.
     let (_, reference) = run_input(0.01, Some(RK4), Some(REFERENCE_STEP_S), true);
     let excursion = excursions(&reference);
-    for method in [None, Some(RK4)] {
+    for method in [None, Some(FIXED_EXPONENTIAL), Some(RK4)] {
         timed_row(0.01, method, true, &reference, &excursion);
     }
 }
@@ -362,8 +366,9 @@ fn timed_row(
         })
         .collect();
     let name = match method {
-        Some(_) => "RK4 (option)",
-        None => "exponential Adams (default)",
+        Some(RK4) => "RK4 (option)",
+        Some(_) => "exponential Adams, fixed step (option)",
+        None => "exponential Adams, error-controlled (default)",
     };
     let input = if every_step {
         ", input changing every step"
@@ -379,15 +384,15 @@ fn timed_row(
     );
 }
 
-/// The two-hour cruise at 1 s communication steps with `integrator_step` (None: the default),
-/// at constant mass:
-/// the wall time (s) and (Mach, altitude m, omega_1 rad/s) at every minute.
-fn cruise(integrator_step: Option<f64>) -> (f64, Vec<[f64; 3]>) {
+/// The two-hour cruise at 1 s communication steps with `integrator_method` (None: the
+/// default), at constant mass: the wall time (s) and (Mach, altitude m, omega_1 rad/s) at every
+/// minute.
+fn cruise(method: Option<i32>) -> (f64, Vec<[f64; 3]>) {
     let mut sc = default_scenario();
     // the README's two-hour cruise: the configured fuel lasts about 36 minutes
     sc.constant_mass = true;
-    if let Some(h) = integrator_step {
-        sc.integrator_step = h;
+    if let Some(m) = method {
+        sc.integrator_method = m;
     }
     let mut sim = Simulation::new(DEFAULT_VEHICLE_JSON, &sc, 0.0).expect("trim");
     let mut track = Vec::new();
