@@ -19,7 +19,8 @@ const DOUBLET: [(usize, f64); 3] = [(200, 1.0), (300, -1.0), (400, 0.0)];
 /// 4.1e-4 with the exponential integrator, 3.4e-2 with RK4 on this vehicle).
 const MODE3_TARGET: f64 = 1.3e-2;
 /// The rigid-body states within 3e-5 of their excursions (issue 11; RK4 at 0.01 s: 3.0e-5 on
-/// pitch rate; the exponential integrator, measured: 2.3e-7 (h) to 2.2e-6 (Q)).
+/// pitch rate; the exponential integrators, measured: 2.3e-7 (h) to 2.2e-6 (Q); at 0.01 s
+/// communication steps the error-controlled one is the fixed-step one bit for bit).
 const RIGID_TARGET: f64 = 3e-5;
 
 /// Every how many communication points the dynamic-propulsion reference is recorded.
