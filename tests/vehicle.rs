@@ -107,12 +107,15 @@ fn analytic_vehicle_integrator_order() {
 }
 
 /// Results do not depend on the communication grid beyond the integrator's error: 1 s in
-/// ten 0.1 s steps, in uneven steps and in one step agree to within the integrator's own error,
-/// estimated by halving its step (the third flexible mode, 76 rad/s, dominates it at 0.01 s).
-/// The bound is 3 times that estimate: the default exponential Adams integrator divides each
-/// communication step into equal sub-steps, and a change of sub-step length ends its history
-/// (a second-order ETD2RK restart), so an uneven grid adds restarts that a halved step does not
-/// (measured: alpha 2.3 times, eta 0.3 times the estimate, both below 1e-9 of the values).
+/// ten 0.1 s steps, in uneven steps and in one step agree to within the integrator's own error
+/// on the 0.1 s grid, estimated by refining it: for the fixed-step exponential Adams method (6)
+/// by halving its step (the third flexible mode, 76 rad/s, dominates it at 0.01 s), for the
+/// error-controlled default (7) by a tolerance 100 times smaller (1e-8). The bound is 3 times
+/// that estimate: each communication step is divided into equal sub-steps, and for method 6 a
+/// change of sub-step length ends its history (a second-order ETD2RK restart), so an uneven grid
+/// adds restarts that a halved step does not (measured, method 6: alpha 2.3 times, eta 0.3
+/// times the estimate, both below 1e-9 of the values; method 7: eta 2.8 times, alpha 1.9 times,
+/// below 4e-7 of the values).
 #[test]
 fn analytic_communication_step_independence() {
     const GRID_FACTOR: f64 = 3.0;
@@ -120,28 +123,36 @@ fn analytic_communication_step_independence() {
         delta_elevator: 0.2f64.to_radians(),
         ..Inputs::default()
     };
-    let base = sim(&default_scenario());
-    let a = run(base.clone(), &[0.1; 10], &inp);
-    let b = run(base.clone(), &[0.013, 0.2, 0.087, 0.3, 0.4], &inp);
-    let c = run(base, &[1.0], &inp);
-    let mut fine = default_scenario();
-    fine.integrator_step = 0.005;
-    let f = run(sim(&fine), &[0.1; 10], &inp);
-    let err = |x: &Simulation| {
-        let (o, r) = (x.outputs(), a.outputs());
-        let d: Vec<f64> = (0..3).map(|i| (o.eta[i] - r.eta[i]).abs()).collect();
-        (d[0].max(d[1]).max(d[2]), (o.alpha - r.alpha).abs())
-    };
-    let (eta_h, alpha_h) = err(&f);
-    for s in [&b, &c] {
-        let (eta_d, alpha_d) = err(s);
-        println!("grid change: eta {eta_d:.3e} (integrator {eta_h:.3e}), alpha {alpha_d:.3e} ({alpha_h:.3e})");
-        assert!(eta_d <= GRID_FACTOR * eta_h && alpha_d <= GRID_FACTOR * alpha_h.max(1e-15));
-        assert_eq!(s.time_s(), 1.0);
+    for method in [6, 7] {
+        let mut sc = default_scenario();
+        sc.integrator_method = method;
+        let base = sim(&sc);
+        let a = run(base.clone(), &[0.1; 10], &inp);
+        let b = run(base.clone(), &[0.013, 0.2, 0.087, 0.3, 0.4], &inp);
+        let c = run(base, &[1.0], &inp);
+        let mut fine = sc.clone();
+        if method == 6 {
+            fine.integrator_step /= 2.0;
+        } else {
+            fine.integrator_tolerance /= 100.0;
+        }
+        let f = run(sim(&fine), &[0.1; 10], &inp);
+        let err = |x: &Simulation| {
+            let (o, r) = (x.outputs(), a.outputs());
+            let d: Vec<f64> = (0..3).map(|i| (o.eta[i] - r.eta[i]).abs()).collect();
+            (d[0].max(d[1]).max(d[2]), (o.alpha - r.alpha).abs())
+        };
+        let (eta_h, alpha_h) = err(&f);
+        for s in [&b, &c] {
+            let (eta_d, alpha_d) = err(s);
+            println!("method {method}, grid change: eta {eta_d:.3e} (integrator {eta_h:.3e}), alpha {alpha_d:.3e} ({alpha_h:.3e})");
+            assert!(eta_d <= GRID_FACTOR * eta_h && alpha_d <= GRID_FACTOR * alpha_h.max(1e-15));
+            assert_eq!(s.time_s(), 1.0);
+        }
+        // Same grid, same result, bit for bit.
+        let a2 = run(sim(&sc), &[0.1; 10], &inp);
+        assert_eq!(a.outputs(), a2.outputs());
     }
-    // Same grid, same result, bit for bit.
-    let a2 = run(sim(&default_scenario()), &[0.1; 10], &inp);
-    assert_eq!(a.outputs(), a2.outputs());
 }
 
 /// Saving and restoring the state reproduces the continuation bit for bit.
@@ -296,6 +307,7 @@ fn analytic_error_controlled_integrator_matches_converged_rk4() {
         ..Inputs::default()
     };
     let mut fine = default_scenario();
+    fine.integrator_method = 4;
     fine.integrator_step = 0.0025;
     let reference = run(sim(&fine), &[0.1; 10], &inp);
     let mut adaptive = default_scenario();

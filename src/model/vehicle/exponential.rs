@@ -25,6 +25,13 @@
 //! matrix-vector products per step, one pass over the stored phi_k (column-major: sums of
 //! columns, which vectorize). L enters a step only through the phi_k.
 //!
+//! At unequal spacings (the error-controlled steps, [`Spacing::Any`]) the polynomial is the
+//! one through N at 0, -h1 and -(h1 + h2) (Newton's divided differences): `h N'(0)` and
+//! `h^2 N''(0)` take the place of `dN + ddN/2` and `ddN` (`adams_weights`; at equal spacings
+//! the weights are exactly the backward differences', so the results are the same to the bit),
+//! and `x+ = x + h [phi1 f(x) + phi2 h N'(0) + phi3 h^2 N''(0)]`. The next term, the cubic
+//! through a third previous point, is the error estimate ([`EtdState::error_estimate`]).
+//!
 //! All are exact for linear f; ETD3 is of order 3, the others of order 2, for any L. L is the
 //! finite-difference Jacobian at the point where it was last refreshed: at the start, after the
 //! modes were re-solved, and when the flight condition has drifted (airspeed by 1 %, altitude
@@ -210,9 +217,9 @@ impl EtdState {
         }
     }
 
-    /// Forgets the previous point (the next step starts with ETD2RK). The last step length
-    /// stays: a next step equal to it up to round-off takes it exactly ([`Self::step_for`]),
-    /// so the cached phi functions stay valid.
+    /// Forgets the previous points (the next step starts with ETD2RK). The last step lengths
+    /// and the level stay: a next step equal to one up to round-off takes it exactly
+    /// ([`Self::step_for`]), so the cached phi functions stay valid.
     pub fn forget_history(&mut self) {
         for v in [
             &mut self.x_prev,
@@ -280,7 +287,8 @@ impl EtdState {
         let held = |x: &Vec<f64>, f: &Vec<f64>| x.len() == n && f.len() == n;
         let near = |a: f64, b: f64| match spacing {
             Spacing::Equal => a == b,
-            Spacing::Any => a * MAX_STEP_RATIO >= b,
+            // a spacing that is not a positive finite time (a corrupted saved state) is unusable
+            Spacing::Any => a.is_finite() && a > 0.0 && a * MAX_STEP_RATIO >= b,
         };
         if !held(&self.x_prev, &self.f_prev) || !near(self.h_prev, h) {
             0
@@ -343,10 +351,11 @@ impl EtdState {
         ]
         .iter()
         .all(|(x, f)| x.len() == n && f.len() == n);
-        if !held || self.l.len() != n * n || inv_w.len() != n {
+        let (h1, h2, h3) = (self.h_prev, self.h_prev2, self.h_prev3);
+        let spaced = [h1, h2, h3].iter().all(|h| h.is_finite() && *h > 0.0);
+        if !held || !spaced || self.l.len() != n * n || inv_w.len() != n {
             return None;
         }
-        let (h1, h2, h3) = (self.h_prev, self.h_prev2, self.h_prev3);
         // Newton's divided differences at t = 0, -h1, -(h1 + h2), -(h1 + h2 + h3): the weights
         // of N_0..N_3 in N[0, 1, 2, 3].
         let (d01, d12, d23) = (1.0 / h1, 1.0 / h2, 1.0 / h3);
