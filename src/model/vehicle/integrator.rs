@@ -277,29 +277,31 @@ impl Ladder {
     }
 }
 
-/// The level of the next error-controlled step from the estimate `e` (None: no estimate yet,
-/// the level stays): the longest step within the tolerance below a level whose step exceeds
-/// it; one level up when the next level's step is within `LEVEL_UP_MARGIN` of it after
-/// `LEVEL_HOLD_STEPS` steps and is longer.
+/// The level of the next error-controlled step over the remaining `rem` (s), from the error
+/// estimate `estimate()` (None: no estimate yet, the level stays), which is made only where the
+/// level could change: the longest step within the tolerance below a level whose step exceeds
+/// it; one level up when the next level's step is longer, `LEVEL_HOLD_STEPS` steps have been
+/// taken at this one and the next one's estimate is within `LEVEL_UP_MARGIN` of the tolerance.
 fn choose_level(
     ladder: &Ladder,
     rem: f64,
     etd: &mut EtdState,
-    e: Option<exponential::ErrorPolynomial>,
+    estimate: impl FnOnce(&EtdState) -> Option<exponential::ErrorPolynomial>,
 ) {
-    let Some(e) = e else { return };
-    let at = |k: u64, etd: &EtdState| e.at(ladder.step(k, rem, etd).1);
     let k0 = etd.level.min(ladder.top);
+    let longer =
+        |k: u64, etd: &EtdState| ladder.step(k + 1, rem, etd).1 > ladder.step(k, rem, etd).1;
+    let may_rise = k0 < ladder.top && etd.level_steps >= LEVEL_HOLD_STEPS && longer(k0, etd);
+    if k0 == 0 && !may_rise {
+        return;
+    }
+    let Some(e) = estimate(etd) else { return };
+    let at = |k: u64, etd: &EtdState| e.at(ladder.step(k, rem, etd).1);
     let mut k = k0;
     while k > 0 && at(k, etd) > 1.0 {
         k -= 1;
     }
-    if k == k0
-        && k < ladder.top
-        && etd.level_steps >= LEVEL_HOLD_STEPS
-        && at(k + 1, etd) <= LEVEL_UP_MARGIN
-        && ladder.step(k + 1, rem, etd).1 > ladder.step(k, rem, etd).1
-    {
+    if k == k0 && may_rise && at(k + 1, etd) <= LEVEL_UP_MARGIN {
         k += 1;
     }
     if k != etd.level {
@@ -345,10 +347,10 @@ fn adaptive_exponential_steps(
     }
     loop {
         let rem = t_b - t;
-        let e = s
-            .etd
-            .error_estimate(&s.x, &work.fx, &work.inv_w, &mut work.phi);
-        choose_level(&ladder, rem, &mut s.etd, e);
+        let (x, fx, inv_w, phi) = (&s.x, &work.fx, &work.inv_w, &mut work.phi);
+        choose_level(&ladder, rem, &mut s.etd, |etd| {
+            etd.error_estimate(x, fx, inv_w, phi)
+        });
         let (n, hs) = ladder.step(s.etd.level.min(ladder.top), rem, &s.etd);
         exponential::step(
             &mut s.etd,
