@@ -166,3 +166,35 @@ fn do_step_allocates_nothing_after_initialization() {
     assert_ne!(omega_start, omega_end, "no mode re-solution happened");
     assert_eq!(n, 0, "allocations in {STEPS} doSteps");
 }
+
+/// The error-controlled exponential steps (the default method) change their length at 0.1 s
+/// communication steps: levels rise in steady flight and fall at the doublet's input steps
+/// (`adaptive_level_falls_at_an_input_step_and_rises_in_a_cruise` in tests/integrators.rs), so
+/// the phi functions of several step sizes are computed while counting (into the slots sized at
+/// the first step). 20 s with the default slow-model intervals: expected count 0.
+#[test]
+fn error_controlled_steps_allocate_nothing() {
+    const LONG_H: f64 = 0.1;
+    let uri = fmu::resource_uri();
+    let mut f = Fmu::instantiate("no_alloc_levels", Some(&uri)).expect("instantiate");
+    f.initialize(0.0);
+    let elevator = fmu::vr("delta_elevator");
+    assert_eq!(f.step(LONG_H), OK, "{}", f.log_text());
+    let mut status = Vec::with_capacity(400);
+    let n = allocations_in(|| {
+        for k in 1..200 {
+            let t = k as f64 * LONG_H;
+            let u = if (2.0..3.0).contains(&(t + 1e-9)) {
+                1f64.to_radians()
+            } else if (3.0..4.0).contains(&(t + 1e-9)) {
+                -1f64.to_radians()
+            } else {
+                0.0
+            };
+            status.push(f.set_real(&[elevator], &[u]));
+            status.push(f.step(LONG_H));
+        }
+    });
+    assert!(status.iter().all(|s| *s == OK), "{}", f.log_text());
+    assert_eq!(n, 0, "allocations in 199 doSteps of {LONG_H} s");
+}
