@@ -209,9 +209,11 @@ fn dynamic_reference() -> Vec<Row> {
 }
 
 /// `dynamic_propulsion = true` at the default 0.01 s step: RK4 there stops at 0.03 s (the duct's
-/// millisecond dynamics are beyond its stability limit); the exponential integrator meets the
+/// millisecond dynamics are beyond its stability limit); both exponential integrators meet the
 /// issue-11 accuracy rule against RK4 at 1e-5 s (measured: rigid body 2.3e-7 (h) to 2.0e-6 (Q),
-/// eta_3 4.3e-4 of the excursions).
+/// eta_3 4.3e-4 of the excursions; the error-controlled one at 0.05 s communication steps the
+/// same within 3.2e-7 (h), with steps of 0.01 s through the doublet's response, 2-6 s, and of
+/// 0.025-0.05 s before and after it).
 #[test]
 #[ignore = "release: 20 s of the default experiment; run with cargo test --release -- --ignored"]
 fn ref_dynamic_propulsion_at_the_default_step() {
@@ -227,6 +229,19 @@ fn ref_dynamic_propulsion_at_the_default_step() {
         for (n, v) in NAMES.iter().zip(&e).skip(8) {
             assert!(*v < 4e-4, "{n}: {v:.3e} of its excursion");
         }
+    }
+    // The error-controlled default at 0.05 s communication steps (the reference's points),
+    // where its steps grow: the same targets and duct bound.
+    let r = run_scenario(&scenario(7, H, true), RECORD_EVERY, |_| 0.0);
+    let e = errors(r.iter(), &reference);
+    show(
+        "method 7, dynamic propulsion, communication step 0.05",
+        &e,
+        11,
+    );
+    assert_targets(&e);
+    for (n, v) in NAMES.iter().zip(&e).skip(8) {
+        assert!(*v < 4e-4, "{n}: {v:.3e} of its excursion");
     }
 }
 
