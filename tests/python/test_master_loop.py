@@ -5,10 +5,12 @@ import struct
 
 import pytest
 
-#: Relative tolerance for 1 x 0.1 s against 10 x 0.01 s: the FMU sub-steps both with the same
-#: integrator step (integrator_step = 0.005 s divides both), so only the round-off of the
-#: sub-step times and the order of floating-point operations differ; 1e-9 leaves room for that
-#: and still catches a wrong number of sub-steps or a lost input.
+#: Relative tolerance for 1 x 0.1 s against 10 x 0.01 s: with the fixed-step exponential method
+#: (integrator_method = 6; the error-controlled default lengthens its steps inside the long
+#: communication step) the FMU sub-steps both with the same integrator step (the default
+#: 0.01 s divides both), so only the round-off of the sub-step times and the order of
+#: floating-point operations differ; 1e-9 leaves room for that and still catches a wrong number
+#: of sub-steps or a lost input.
 STEP_SPLIT_REL_TOL = 1e-9
 
 #: Communication step of the default experiment, and how many to take in a loop.
@@ -190,6 +192,9 @@ def _end_state(s, md, t0, steps):
 
 def test_one_big_step_equals_ten_small_steps(slave, md):
     big, small = slave("big"), slave("small")
+    method = next(v.valueReference for v in md.modelVariables if v.name == "integrator_method")
+    for s in (big, small):
+        s.setInteger([method], [6])
     _init(big)
     _init(small)
     t_big, v_big = _end_state(big, md, 0.0, [0.1])
