@@ -87,7 +87,8 @@ pub enum Spacing {
 /// `p(h) = int_0^h s (s + a) (s + b) ds` (see [`EtdState::error_estimate`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ErrorPolynomial {
-    /// Weighted norm of the third divided difference of N (1/s^3 in the weights' units).
+    /// Weighted norm of the third divided difference of N (1/s^4: N is a rate, divided by three
+    /// time spans; the weights make it per unit of tolerance times scale).
     pub c: f64,
     /// Time back to the previous point and to the one before it (s).
     pub a: f64,
