@@ -8,9 +8,9 @@
 //! cost against the retained modes (1 to 10) and the cost of a 1 s TPS step against the nodes per
 //! layer (32 to 256), each with its fitted exponent, and the machine (CPU model, logical cores);
 //! the wall time of a two-hour cruise (1 s communication steps, one run, with the default and
-//! with the fixed-step exponential method); and the 0.01 s rows
-//! again with an elevator input that changes at every step (a sine on the doublet, as a
-//! controller in the loop makes it), against RK4 at the reference step with the same input.
+//! with the fixed-step exponential method); and the 0.01 s rows again with inputs that change
+//! at every step as a controller in the loop makes them (a sine on the doublet's elevator, then
+//! on the equivalence ratio as well), against RK4 at the reference step with the same inputs.
 //! The README's "Performance" table is this program's output.
 
 #[path = "../tests/support/fmu.rs"]
@@ -47,37 +47,66 @@ const RK4: i32 = 4;
 /// error-controlled one, method 7).
 const FIXED_EXPONENTIAL: i32 = 6;
 
-/// The elevator input of the experiment: the doublet, plus (`every_step`) a 0.2 deg, 0.5 Hz
-/// sine sampled at every communication point, an input that changes at every step as a
-/// controller in the loop makes it (rad).
-fn elevator_input(t: f64, every_step: bool) -> f64 {
-    let doublet = if (2.0..3.0).contains(&(t + 1e-9)) {
-        1f64.to_radians()
-    } else if (3.0..4.0).contains(&(t + 1e-9)) {
-        -1f64.to_radians()
-    } else {
-        0.0
-    };
-    let sine = 0.2f64.to_radians() * (std::f64::consts::TAU * 0.5 * t).sin();
-    doublet + if every_step { sine } else { 0.0 }
+/// The inputs of a run: the experiment's doublet, with a sine sampled at every communication
+/// point added to the elevator (0.2 deg, 0.5 Hz) and to the equivalence ratio (0.005, 0.3 Hz),
+/// inputs that change at every step as a controller in the loop makes them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Input {
+    Doublet,
+    ElevatorEveryStep,
+    ElevatorAndFuelEveryStep,
+}
+
+impl Input {
+    /// (elevator (rad), equivalence-ratio increment) at time `t` (s).
+    fn at(self, t: f64) -> (f64, f64) {
+        let doublet = if (2.0..3.0).contains(&(t + 1e-9)) {
+            1f64.to_radians()
+        } else if (3.0..4.0).contains(&(t + 1e-9)) {
+            -1f64.to_radians()
+        } else {
+            0.0
+        };
+        let sine = |amplitude: f64, hz: f64| amplitude * (std::f64::consts::TAU * hz * t).sin();
+        match self {
+            Input::Doublet => (doublet, 0.0),
+            Input::ElevatorEveryStep => (doublet + sine(0.2f64.to_radians(), 0.5), 0.0),
+            Input::ElevatorAndFuelEveryStep => {
+                (doublet + sine(0.2f64.to_radians(), 0.5), sine(0.005, 0.3))
+            }
+        }
+    }
+
+    fn label(self) -> &'static str {
+        match self {
+            Input::Doublet => "",
+            Input::ElevatorEveryStep => ", elevator changing every step",
+            Input::ElevatorAndFuelEveryStep => {
+                ", elevator and equivalence ratio changing every step"
+            }
+        }
+    }
 }
 
 /// Runs the experiment at communication step `h` (with `integrator_method` and
 /// `integrator_step`, if given); returns the wall time (s) and the compared outputs at every
 /// 0.1 s.
 fn run(h: f64, method: Option<i32>, integrator_step: Option<f64>) -> (f64, Vec<Vec<f64>>) {
-    run_input(h, method, integrator_step, false)
+    run_input(h, method, integrator_step, Input::Doublet)
 }
 
-/// [`run`], with the sine of [`elevator_input`] added when `every_step`.
+/// [`run`] with the inputs `input`.
 fn run_input(
     h: f64,
     method: Option<i32>,
     integrator_step: Option<f64>,
-    every_step: bool,
+    input: Input,
 ) -> (f64, Vec<Vec<f64>>) {
     let uri = fmu::resource_uri();
-    let elevator = fmu::vr("delta_elevator");
+    let controls = [
+        fmu::vr("delta_elevator"),
+        fmu::vr("delta_equivalence_ratio"),
+    ];
     let vrs: Vec<u32> = COMPARED.iter().map(|n| fmu::vr(n)).collect();
     let mut f = Fmu::instantiate("perf", Some(&uri)).expect("instantiate");
     if let Some(step) = integrator_step {
@@ -105,8 +134,8 @@ fn run_input(
             break;
         }
         let t = k as f64 * h;
-        let de = elevator_input(t, every_step);
-        assert_eq!(f.set_real(&[elevator], &[de]), OK);
+        let (de, dphi) = input.at(t);
+        assert_eq!(f.set_real(&controls, &[de, dphi]), OK);
         f.t = t;
         assert_eq!(f.step(h), OK, "{}", f.log_text());
     }
@@ -165,6 +194,7 @@ fn evaluation_cost_with_modes_s(modes: usize, x3: &[f64], ctl: &Controls) -> f64
             .map(|_| {
                 let t0 = Instant::now();
                 for _ in 0..EVALS_PER_BATCH {
+                    scratch.forget_kept(); // each one in full
                     let d = vehicle.derivatives(&slow, &x, ctl, &mut dx, &mut scratch);
                     std::hint::black_box(d.expect("eval"));
                 }
@@ -334,29 +364,25 @@ fn main() {
         .into_iter()
         .flat_map(|h| [(h, None), (h, Some(FIXED_EXPONENTIAL)), (h, Some(RK4))])
     {
-        timed_row(h, method, false, &reference, &excursion);
+        timed_row(h, method, Input::Doublet, &reference, &excursion);
     }
-    // An input changing at every step, against RK4 at the reference step with the same input.
-    let (_, reference) = run_input(0.01, Some(RK4), Some(REFERENCE_STEP_S), true);
-    let excursion = excursions(&reference);
-    for method in [None, Some(FIXED_EXPONENTIAL), Some(RK4)] {
-        timed_row(0.01, method, true, &reference, &excursion);
+    // Inputs changing at every step, against RK4 at the reference step with the same inputs.
+    for input in [Input::ElevatorEveryStep, Input::ElevatorAndFuelEveryStep] {
+        let (_, reference) = run_input(0.01, Some(RK4), Some(REFERENCE_STEP_S), input);
+        let excursion = excursions(&reference);
+        for method in [None, Some(FIXED_EXPONENTIAL), Some(RK4)] {
+            timed_row(0.01, method, input, &reference, &excursion);
+        }
     }
 }
 
 /// Three runs of [`run_input`] at communication step `h` with `method` (None: the default),
 /// printed as one table row against `reference`.
-fn timed_row(
-    h: f64,
-    method: Option<i32>,
-    every_step: bool,
-    reference: &[Vec<f64>],
-    excursion: &[f64],
-) {
+fn timed_row(h: f64, method: Option<i32>, input: Input, reference: &[Vec<f64>], excursion: &[f64]) {
     let mut rows = Vec::new();
     let times: Vec<f64> = (0..3)
         .map(|_| {
-            let (t, r) = run_input(h, method, None, every_step);
+            let (t, r) = run_input(h, method, None, input);
             rows = r;
             t
         })
@@ -366,13 +392,8 @@ fn timed_row(
         Some(_) => "exponential Adams, fixed step (option)",
         None => "exponential Adams, error-controlled (default)",
     };
-    let input = if every_step {
-        ", input changing every step"
-    } else {
-        ""
-    };
     print_row(
-        &format!("| {h} | {name}{input} |"),
+        &format!("| {h} | {name}{} |", input.label()),
         &times,
         &rows,
         reference,

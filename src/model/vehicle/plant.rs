@@ -236,6 +236,14 @@ pub struct Scratch {
     kept_x: Vec<f64>,
 }
 
+impl Scratch {
+    /// Drops what the last evaluation kept: the next one is evaluated in full (for measuring
+    /// its cost).
+    pub fn forget_kept(&mut self) {
+        self.kept = None;
+    }
+}
+
 /// The parts of an evaluation that the control-surface deflections and the engine's controls
 /// do not reach, and what they were computed from besides the state: a controller that moves
 /// the elevator (or the equivalence ratio, or the diffuser) between two evaluations at one
