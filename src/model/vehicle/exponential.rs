@@ -39,9 +39,10 @@
 //! difference across it would enter as an O(h) error.
 
 use crate::model::dynamics::rigid_index;
-use crate::model::error::{ModelError, ModelResult};
+use crate::model::error::ModelResult;
 
 mod phi;
+mod phi_cache;
 
 /// Relative airspeed change after which L is refreshed.
 pub const REFRESH_AIRSPEED_REL: f64 = 0.01;
@@ -149,20 +150,12 @@ pub struct EtdState {
     pub omega_ref: Vec<f64>,
 }
 
-/// phi1(hL), phi2(hL) and phi3(hL) for a few step sizes and one L (derived from the state, so
-/// not saved: they change the time a step takes, never its result), stored column-major: they
-/// are computed as the phi functions of (hL)^T, which are their transposes.
+/// The phi functions of the steps in use ([`phi_cache::PhiSlots`]) and the scratch vectors of
+/// one step (derived from the state, so not saved: they change the time a step takes, never
+/// its result).
 #[derive(Debug, Clone, Default)]
 pub struct PhiCache {
-    /// The L of the slots.
-    l: Vec<f64>,
-    /// The computation's workspace (phi_1..phi_3 of (hL)^T).
-    phi: phi::PhiWork,
-    /// One entry per step size, the least recently used replaced.
-    slots: Vec<PhiSlot>,
-    /// Counter of uses (for the replacement).
-    clock: u64,
-    /// Scratch vectors of one step.
+    slots: phi_cache::PhiSlots,
     a: Vec<f64>,
     fa: Vec<f64>,
     v1: Vec<f64>,
@@ -171,24 +164,6 @@ pub struct PhiCache {
     acc: Vec<f64>,
     xp: Vec<f64>,
     fp: Vec<f64>,
-    /// (h L)^T.
-    hl_t: Vec<f64>,
-}
-
-/// Step sizes whose phi functions are kept: the error-controlled steps move between
-/// neighbouring levels, and a level change inside a communication step makes one odd step.
-const PHI_SLOTS: usize = 4;
-
-/// The phi functions of one step size.
-#[derive(Debug, Clone, Default)]
-struct PhiSlot {
-    /// The step (s); NaN when empty.
-    h: f64,
-    /// The clock at the last use.
-    used: u64,
-    p1: Vec<f64>,
-    p2: Vec<f64>,
-    p3: Vec<f64>,
 }
 
 impl EtdState {
@@ -437,85 +412,6 @@ impl EtdState {
     }
 }
 
-impl PhiCache {
-    /// The slot holding phi1(hL), phi2(hL), phi3(hL), column-major ([`phi::phi_functions_into`]
-    /// of (hL)^T), computed when no slot holds them.
-    fn ensure(&mut self, h: f64, l: &[f64], n: usize) -> ModelResult<usize> {
-        let nn = n * n;
-        if self.slots.len() != PHI_SLOTS || self.slots.iter().any(|s| s.p1.capacity() < nn) {
-            // all slots at full size at once (no allocation in later steps)
-            self.slots = (0..PHI_SLOTS)
-                .map(|_| PhiSlot {
-                    h: f64::NAN,
-                    used: 0,
-                    p1: Vec::with_capacity(nn),
-                    p2: Vec::with_capacity(nn),
-                    p3: Vec::with_capacity(nn),
-                })
-                .collect();
-        }
-        // bitwise equality, without early exit (vectorizes; 225 entries each step)
-        let same_l = self.l.len() == l.len()
-            && self
-                .l
-                .iter()
-                .zip(l)
-                .fold(0, |d, (a, b)| d | (a.to_bits() ^ b.to_bits()))
-                == 0;
-        if !same_l {
-            self.slots.iter_mut().for_each(|s| s.h = f64::NAN);
-            self.l.clear();
-            self.l.extend_from_slice(l);
-        }
-        self.clock += 1;
-        let found = self.slots.iter().position(|s| s.h == h && s.p1.len() == nn);
-        let k = match found {
-            Some(k) => k,
-            None => {
-                let k = (0..PHI_SLOTS)
-                    .min_by_key(|&k| self.slots[k].used)
-                    .unwrap_or(0);
-                self.compute(h, l, n, k)?;
-                k
-            }
-        };
-        self.slots[k].used = self.clock;
-        Ok(k)
-    }
-
-    /// Computes the phi functions of h L into slot `k`.
-    fn compute(&mut self, h: f64, l: &[f64], n: usize, k: usize) -> ModelResult<()> {
-        self.hl_t.resize(n * n, 0.0);
-        for (j, row) in l.chunks_exact(n).enumerate() {
-            for (i, v) in row.iter().enumerate() {
-                self.hl_t[i * n + j] = h * v;
-            }
-        }
-        let w = &mut self.phi;
-        let slot = &mut self.slots[k];
-        slot.h = f64::NAN; // overwritten below: matches no step until complete
-        let finite = phi::phi_functions_into(&self.hl_t, n, w)
-            && [&w.p1, &w.p2, &w.p3]
-                .iter()
-                .all(|p| p.iter().all(|v| v.is_finite()));
-        if !finite {
-            return Err(ModelError::NoConvergence(
-                "exponential integrator: phi functions of the Jacobian are not finite".into(),
-            ));
-        }
-        for (to, from) in [
-            (&mut slot.p1, &w.p1),
-            (&mut slot.p2, &w.p2),
-            (&mut slot.p3, &w.p3),
-        ] {
-            to.clear();
-            to.extend_from_slice(from);
-        }
-        slot.h = h;
-        Ok(())
-    }
-}
-
 /// out = sum_k P_k v_k, each P_k column-major n x n: one pass over the columns j, adding
 /// sum_k P_k[:, j] v_k[j] to `out` (contiguous columns: the inner loop vectorizes).
 fn sum_products<const K: usize>(out: &mut [f64], p: [&[f64]; K], v: [&[f64]; K]) {
@@ -552,7 +448,6 @@ pub fn step(
     if st.needs_refresh(x) {
         st.refresh(x, fx, f, cache)?;
     }
-    let k = cache.ensure(h, &st.l, n)?;
     let PhiCache {
         slots,
         a,
@@ -563,12 +458,7 @@ pub fn step(
         acc,
         ..
     } = cache;
-    let PhiSlot {
-        p1: phi1,
-        p2: phi2,
-        p3: phi3,
-        ..
-    } = &slots[k];
+    let [phi1, phi2, phi3] = slots.ensure(h, &st.l, n)?;
     for v in [&mut *a, &mut *fa, &mut *v1, &mut *v2, &mut *v3, &mut *acc] {
         v.resize(n, 0.0);
     }

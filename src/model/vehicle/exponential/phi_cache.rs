@@ -1,0 +1,118 @@
+//! The phi functions of the exponential steps, kept for the few step sizes in use with one L:
+//! the error-controlled steps move between neighbouring levels of the ladder, and a level
+//! change inside a communication step makes one odd step, so a change of step computes them
+//! only when no slot holds that step (least recently used replaced).
+
+use super::phi;
+use crate::model::error::{ModelError, ModelResult};
+
+/// Step sizes whose phi functions are kept.
+const PHI_SLOTS: usize = 4;
+
+/// phi1(hL), phi2(hL) and phi3(hL) for a few step sizes and one L, stored column-major: they
+/// are computed as the phi functions of (hL)^T, which are their transposes.
+#[derive(Debug, Clone, Default)]
+pub(super) struct PhiSlots {
+    /// The L of the slots.
+    l: Vec<f64>,
+    /// The computation's workspace (phi_1..phi_3 of (hL)^T).
+    phi: phi::PhiWork,
+    /// One entry per step size, the least recently used replaced.
+    slots: Vec<PhiSlot>,
+    /// Counter of uses (for the replacement).
+    clock: u64,
+    /// (h L)^T.
+    hl_t: Vec<f64>,
+}
+
+/// The phi functions of one step size.
+#[derive(Debug, Clone, Default)]
+struct PhiSlot {
+    /// The step (s); NaN when empty.
+    h: f64,
+    /// The clock at the last use.
+    used: u64,
+    p1: Vec<f64>,
+    p2: Vec<f64>,
+    p3: Vec<f64>,
+}
+
+impl PhiSlots {
+    /// phi1(hL), phi2(hL), phi3(hL) for the n x n L `l` (row-major), column-major
+    /// ([`phi::phi_functions_into`] of (hL)^T), computed when no slot holds them.
+    pub fn ensure(&mut self, h: f64, l: &[f64], n: usize) -> ModelResult<[&[f64]; 3]> {
+        let nn = n * n;
+        if self.slots.len() != PHI_SLOTS || self.slots.iter().any(|s| s.p1.capacity() < nn) {
+            // all slots at full size at once (no allocation in later steps)
+            self.slots = (0..PHI_SLOTS)
+                .map(|_| PhiSlot {
+                    h: f64::NAN,
+                    used: 0,
+                    p1: Vec::with_capacity(nn),
+                    p2: Vec::with_capacity(nn),
+                    p3: Vec::with_capacity(nn),
+                })
+                .collect();
+        }
+        // bitwise equality, without early exit (vectorizes; 225 entries each step)
+        let same_l = self.l.len() == l.len()
+            && self
+                .l
+                .iter()
+                .zip(l)
+                .fold(0, |d, (a, b)| d | (a.to_bits() ^ b.to_bits()))
+                == 0;
+        if !same_l {
+            self.slots.iter_mut().for_each(|s| s.h = f64::NAN);
+            self.l.clear();
+            self.l.extend_from_slice(l);
+        }
+        self.clock += 1;
+        let found = self.slots.iter().position(|s| s.h == h && s.p1.len() == nn);
+        let k = match found {
+            Some(k) => k,
+            None => {
+                let k = (0..PHI_SLOTS)
+                    .min_by_key(|&k| self.slots[k].used)
+                    .unwrap_or(0);
+                self.compute(h, l, n, k)?;
+                k
+            }
+        };
+        let slot = &mut self.slots[k];
+        slot.used = self.clock;
+        Ok([&slot.p1, &slot.p2, &slot.p3])
+    }
+
+    /// Computes the phi functions of h L into slot `k`.
+    fn compute(&mut self, h: f64, l: &[f64], n: usize, k: usize) -> ModelResult<()> {
+        self.hl_t.resize(n * n, 0.0);
+        for (j, row) in l.chunks_exact(n).enumerate() {
+            for (i, v) in row.iter().enumerate() {
+                self.hl_t[i * n + j] = h * v;
+            }
+        }
+        let w = &mut self.phi;
+        let slot = &mut self.slots[k];
+        slot.h = f64::NAN; // overwritten below: matches no step until complete
+        let finite = phi::phi_functions_into(&self.hl_t, n, w)
+            && [&w.p1, &w.p2, &w.p3]
+                .iter()
+                .all(|p| p.iter().all(|v| v.is_finite()));
+        if !finite {
+            return Err(ModelError::NoConvergence(
+                "exponential integrator: phi functions of the Jacobian are not finite".into(),
+            ));
+        }
+        for (to, from) in [
+            (&mut slot.p1, &w.p1),
+            (&mut slot.p2, &w.p2),
+            (&mut slot.p3, &w.p3),
+        ] {
+            to.clear();
+            to.extend_from_slice(from);
+        }
+        slot.h = h;
+        Ok(())
+    }
+}
