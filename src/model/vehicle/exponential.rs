@@ -193,18 +193,23 @@ impl EtdState {
         }
     }
 
-    /// Forgets the previous points (the next step starts with ETD2RK). The last step lengths
-    /// and the level stay: a next step equal to one up to round-off takes it exactly
-    /// ([`Self::step_for`]), so the cached phi functions stay valid.
-    pub fn forget_history(&mut self) {
-        for v in [
+    /// The six vectors of the previous points (state and f, newest first).
+    fn history_buffers(&mut self) -> [&mut Vec<f64>; 6] {
+        [
             &mut self.x_prev,
             &mut self.f_prev,
             &mut self.x_prev2,
             &mut self.f_prev2,
             &mut self.x_prev3,
             &mut self.f_prev3,
-        ] {
+        ]
+    }
+
+    /// Forgets the previous points (the next step starts with ETD2RK). The last step lengths
+    /// and the level stay: a next step equal to one up to round-off takes it exactly
+    /// ([`Self::step_for`]), so the cached phi functions stay valid.
+    pub fn forget_history(&mut self) {
+        for v in self.history_buffers() {
             v.clear();
         }
     }
@@ -280,14 +285,7 @@ impl EtdState {
     fn push_history(&mut self, x: &[f64], fx: &[f64], h: f64) {
         // All six buffers at full size from the first step on: the swaps below then never
         // meet a vector that has to grow (no allocation in later steps).
-        for v in [
-            &mut self.x_prev,
-            &mut self.f_prev,
-            &mut self.x_prev2,
-            &mut self.f_prev2,
-            &mut self.x_prev3,
-            &mut self.f_prev3,
-        ] {
+        for v in self.history_buffers() {
             v.reserve(x.len().saturating_sub(v.len()));
         }
         std::mem::swap(&mut self.x_prev2, &mut self.x_prev3);

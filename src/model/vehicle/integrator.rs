@@ -230,19 +230,7 @@ fn exponential_steps(
     }
     for i in 0..n {
         let t = t_a + i as f64 * hs;
-        exponential::step(
-            &mut s.etd,
-            &mut work.phi,
-            Spacing::Equal,
-            hs,
-            &s.x,
-            &work.fx,
-            &mut work.trial,
-            &mut f,
-        )
-        .and_then(|_| check_finite(&work.trial))
-        .map_err(|e| fail(t, e))?;
-        s.x.copy_from_slice(&work.trial);
+        exponential_step(s, work, Spacing::Equal, hs, &mut f).map_err(|e| fail(t, e))?;
         s.t_s = if i + 1 == n { t_b } else { t + hs };
         if i + 1 < n {
             f(&s.x, &mut work.fx).map_err(|e| fail(s.t_s, e))?;
@@ -352,20 +340,8 @@ fn adaptive_exponential_steps(
             etd.error_estimate(x, fx, inv_w, phi)
         });
         let (n, hs) = ladder.step(s.etd.level.min(ladder.top), rem, &s.etd);
-        exponential::step(
-            &mut s.etd,
-            &mut work.phi,
-            Spacing::Any,
-            hs,
-            &s.x,
-            &work.fx,
-            &mut work.trial,
-            &mut f,
-        )
-        .and_then(|_| check_finite(&work.trial))
-        .map_err(|e| fail(t, e))?;
+        exponential_step(s, work, Spacing::Any, hs, &mut f).map_err(|e| fail(t, e))?;
         s.etd.level_steps = s.etd.level_steps.saturating_add(1);
-        s.x.copy_from_slice(&work.trial);
         t = if n == 1 { t_b } else { t + hs };
         s.t_s = t;
         if n == 1 {
@@ -373,6 +349,30 @@ fn adaptive_exponential_steps(
         }
         f(&s.x, &mut work.fx).map_err(|e| fail(t, e))?;
     }
+}
+
+/// One exponential step of length `h` from `s.x` (with `work.fx` = f there), checked finite
+/// and taken into `s.x`.
+fn exponential_step(
+    s: &mut FastState,
+    work: &mut IntegratorWork,
+    spacing: Spacing,
+    h: f64,
+    f: &mut impl FnMut(&[f64], &mut [f64]) -> ModelResult<()>,
+) -> ModelResult<()> {
+    exponential::step(
+        &mut s.etd,
+        &mut work.phi,
+        spacing,
+        h,
+        &s.x,
+        &work.fx,
+        &mut work.trial,
+        f,
+    )
+    .and_then(|_| check_finite(&work.trial))?;
+    s.x.copy_from_slice(&work.trial);
+    Ok(())
 }
 
 /// A state entry that became NaN or infinite ends the step.
