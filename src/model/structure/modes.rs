@@ -445,7 +445,9 @@ impl Modes {
     /// [`Modes::station`] away from the hint.
     #[cold]
     fn station_search(&self, s_m: f64, hint: &Cell<usize>) -> Option<usize> {
-        let found = self.stations_m.binary_search_by(|s| s.total_cmp(&s_m)).ok();
+        // the table is sorted and finite: the first station not below s_m is the only candidate
+        let k = self.stations_m.partition_point(|s| *s < s_m);
+        let found = (self.stations_m.get(k) == Some(&s_m)).then_some(k);
         if let Some(k) = found {
             hint.set(k);
         }
