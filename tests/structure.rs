@@ -22,7 +22,7 @@ fn room() -> TemperatureProfile {
 }
 
 fn omegas(m: &Modes) -> Vec<f64> {
-    (0..m.count()).map(|i| m.omega_rad_s(i)).collect()
+    m.omegas_rad_s().to_vec()
 }
 
 /// 1500 F in kelvin (seed 000's hot structure).

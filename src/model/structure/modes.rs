@@ -377,6 +377,11 @@ impl Modes {
         self.omega_rad_s.len()
     }
 
+    /// Natural frequencies of all modes (rad/s), in mode order.
+    pub fn omegas_rad_s(&self) -> &[f64] {
+        &self.omega_rad_s
+    }
+
     /// Natural frequency of mode `i` (rad/s); NaN if `i >= count()`.
     pub fn omega_rad_s(&self, i: usize) -> f64 {
         self.omega_rad_s.get(i).copied().unwrap_or(f64::NAN)

@@ -178,10 +178,10 @@ impl EtdState {
     /// changed). A fuel-burning flight re-solves every few seconds with frequency changes of
     /// about 2e-4; L only needs to be near the Jacobian (the remainder f - L x carries the
     /// rest), so refreshing at every re-solution cost n evaluations for nothing.
-    pub fn modes_resolved(&mut self, omegas: impl ExactSizeIterator<Item = f64> + Clone) {
+    pub fn modes_resolved(&mut self, omegas: &[f64]) {
         self.forget_history();
         let moved = omegas.len() != self.omega_ref.len()
-            || omegas.clone().zip(&self.omega_ref).any(|(w, w0)| {
+            || omegas.iter().zip(&self.omega_ref).any(|(w, w0)| {
                 // NaN counts as moved
                 let near = (w - w0).abs() <= REFRESH_OMEGA_REL * w0.abs();
                 !near
@@ -189,7 +189,7 @@ impl EtdState {
         if moved {
             self.invalidate();
             self.omega_ref.clear();
-            self.omega_ref.extend(omegas);
+            self.omega_ref.extend_from_slice(omegas);
         }
     }
 
@@ -647,11 +647,11 @@ mod tests {
             ..Default::default()
         };
         let small = [18.0 * (1.0 + 0.5 * REFRESH_OMEGA_REL), 46.0, 91.0];
-        st.modes_resolved(small.iter().copied());
+        st.modes_resolved(&small);
         assert!(!st.stale && !st.has_history());
         assert_eq!(st.omega_ref, [18.0, 46.0, 91.0]);
         let large = [18.0, 46.0, 91.0 * (1.0 - 1.5 * REFRESH_OMEGA_REL)];
-        st.modes_resolved(large.iter().copied());
+        st.modes_resolved(&large);
         assert!(st.stale);
         assert_eq!(st.omega_ref, large);
         for moved in [vec![18.0, 46.0], vec![f64::NAN, 46.0, 91.0]] {
@@ -659,7 +659,7 @@ mod tests {
                 omega_ref: vec![18.0, 46.0, 91.0],
                 ..Default::default()
             };
-            st.modes_resolved(moved.iter().copied());
+            st.modes_resolved(&moved);
             assert!(st.stale);
         }
     }

@@ -239,8 +239,7 @@ impl Simulation {
             sim.trim()?;
         }
         // L will first be computed for the modes in force now
-        let modes = sim.slow.modes();
-        sim.state.fast.etd.omega_ref = (0..modes.count()).map(|i| modes.omega_rad_s(i)).collect();
+        sim.state.fast.etd.omega_ref = sim.slow.modes().omegas_rad_s().to_vec();
         sim.vehicle.opts.dynamic_propulsion = options.dynamic_propulsion;
         sim.vehicle.opts.piston_reference_m_s = Some(body_velocity(
             sim.state.fast.x[Layout::V],
@@ -408,9 +407,7 @@ impl Simulation {
                     .structure_update(plant, &fast.x, fast.t_s, &mut self.slow)
                     .map_err(at)?;
                 if self.state.models.modes_time_s != solved_at {
-                    let modes = self.slow.modes();
-                    fast.etd
-                        .modes_resolved((0..modes.count()).map(|i| modes.omega_rad_s(i)));
+                    fast.etd.modes_resolved(self.slow.modes().omegas_rad_s());
                 }
             }
             if seg_end == t_end {
@@ -550,8 +547,7 @@ impl Simulation {
 
     /// Writes the dynamic state through `io` (FMU state save and serialization).
     pub fn save(&self, io: &mut impl StateFields) -> Result<(), String> {
-        let modes = self.slow.modes();
-        let mut omegas: Vec<f64> = (0..modes.count()).map(|i| modes.omega_rad_s(i)).collect();
+        let mut omegas = self.slow.modes().omegas_rad_s().to_vec();
         self.state.clone().fields(&mut omegas, io)
     }
 
