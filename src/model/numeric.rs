@@ -7,9 +7,12 @@ pub fn rel_error(value: f64, reference: f64) -> f64 {
 }
 
 /// Whether `a` and `b` hold the same values to the bit (same length, and NaN equal to itself
-/// only with the same payload): what a cache of results keyed on numbers must compare.
+/// only with the same payload): what a cache of results keyed on numbers must compare. No early
+/// exit: the differences of all entries are or-ed together, which vectorizes.
 pub fn same_bits(a: &[f64], b: &[f64]) -> bool {
-    a.iter()
-        .map(|v| v.to_bits())
-        .eq(b.iter().map(|v| v.to_bits()))
+    a.len() == b.len()
+        && a.iter()
+            .zip(b)
+            .fold(0, |d, (x, y)| d | (x.to_bits() ^ y.to_bits()))
+            == 0
 }

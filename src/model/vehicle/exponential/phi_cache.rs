@@ -5,6 +5,7 @@
 
 use super::phi;
 use crate::model::error::{ModelError, ModelResult};
+use crate::model::numeric::same_bits;
 
 /// Step sizes whose phi functions are kept.
 const PHI_SLOTS: usize = 4;
@@ -54,15 +55,8 @@ impl PhiSlots {
                 })
                 .collect();
         }
-        // bitwise equality, without early exit (vectorizes; 225 entries each step)
-        let same_l = self.l.len() == l.len()
-            && self
-                .l
-                .iter()
-                .zip(l)
-                .fold(0, |d, (a, b)| d | (a.to_bits() ^ b.to_bits()))
-                == 0;
-        if !same_l {
+        // bitwise, 225 entries each step
+        if !same_bits(&self.l, l) {
             self.slots.iter_mut().for_each(|s| s.h = f64::NAN);
             self.l.clear();
             self.l.extend_from_slice(l);
