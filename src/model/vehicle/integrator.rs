@@ -214,20 +214,11 @@ fn exponential_steps(
     let t_a = s.t_s;
     let n = substeps(t_b - t_a, h_max);
     let hs = s.etd.step_for((t_b - t_a) / n as f64);
-    let len = s.x.len();
-    work.fx.resize(len, 0.0);
-    work.trial.resize(len, 0.0);
     let fail = |t_last_good_s, error| StepFailure {
         t_last_good_s,
         error,
     };
-    match first {
-        Some(d) if d.len() == len => work.fx.copy_from_slice(d),
-        _ => {
-            s.etd.forget_history();
-            f(&s.x, &mut work.fx).map_err(|e| fail(t_a, e))?;
-        }
-    }
+    start_exponential(s, first, work, &mut f).map_err(|e| fail(t_a, e))?;
     for i in 0..n {
         let t = t_a + i as f64 * hs;
         exponential_step(s, work, Spacing::Equal, hs, &mut f).map_err(|e| fail(t, e))?;
@@ -309,10 +300,7 @@ fn adaptive_exponential_steps(
     work: &mut IntegratorWork,
     mut f: impl FnMut(&[f64], &mut [f64]) -> ModelResult<()>,
 ) -> Result<(), StepFailure> {
-    let len = s.x.len();
-    work.fx.resize(len, 0.0);
-    work.trial.resize(len, 0.0);
-    work.inv_w.resize(len, 0.0);
+    work.inv_w.resize(s.x.len(), 0.0);
     for (i, w) in work.inv_w.iter_mut().enumerate() {
         let scale = work.error_scales.get(i).copied().unwrap_or(0.0);
         *w = if scale > 0.0 && scale.is_finite() {
@@ -326,13 +314,7 @@ fn adaptive_exponential_steps(
         error,
     };
     let mut t = s.t_s;
-    match first {
-        Some(d) if d.len() == len => work.fx.copy_from_slice(d),
-        _ => {
-            s.etd.forget_history();
-            f(&s.x, &mut work.fx).map_err(|e| fail(t, e))?;
-        }
-    }
+    start_exponential(s, first, work, &mut f).map_err(|e| fail(t, e))?;
     loop {
         let rem = t_b - t;
         let (x, fx, inv_w, phi) = (&s.x, &work.fx, &work.inv_w, &mut work.phi);
@@ -349,6 +331,28 @@ fn adaptive_exponential_steps(
         }
         f(&s.x, &mut work.fx).map_err(|e| fail(t, e))?;
     }
+}
+
+/// Sizes the exponential steps' work space and puts f at the start in `work.fx`: `first` when
+/// the caller has it, else evaluated, with the history forgotten (a changed input or a
+/// slow-model update since the last point).
+fn start_exponential(
+    s: &mut FastState,
+    first: Option<&[f64]>,
+    work: &mut IntegratorWork,
+    f: &mut impl FnMut(&[f64], &mut [f64]) -> ModelResult<()>,
+) -> ModelResult<()> {
+    let len = s.x.len();
+    work.fx.resize(len, 0.0);
+    work.trial.resize(len, 0.0);
+    match first {
+        Some(d) if d.len() == len => work.fx.copy_from_slice(d),
+        _ => {
+            s.etd.forget_history();
+            f(&s.x, &mut work.fx)?;
+        }
+    }
+    Ok(())
 }
 
 /// One exponential step of length `h` from `s.x` (with `work.fx` = f there), checked finite
