@@ -230,8 +230,8 @@ pub struct Scratch {
     panels: Vec<(f64, f64, f64)>,
     forces: Vec<f64>,
     eta_ddot: Vec<f64>,
-    /// What the last full evaluation keeps for one that differs from it only in the control
-    /// surfaces, and the state it was made at.
+    /// What the last evaluation keeps for one at the same state that differs from it only in
+    /// the control surfaces or the engine's controls ([`Kept`]), and that state.
     kept: Option<Kept>,
     kept_x: Vec<f64>,
 }
