@@ -195,18 +195,65 @@ pub fn turbulent_flat_plate(
 /// The wall shear of [`turbulent_flat_plate`] times the running length to the 1/5,
 /// `tau_w x^(1/5)` (Pa m^(1/5)), which does not depend on `x` (c_f* ~ Re*^(-1/5)): what a
 /// panel's mean shear needs, without the Prandtl-number terms of the heating.
-pub fn wall_shear_times_run_fifth(
-    edge: &FlowState,
-    t_wall_k: f64,
-    props: &BoundaryLayerProps,
-) -> ModelResult<f64> {
-    let (_, rho_ref, mu_ref, u_e) = reference_state(edge, 1.0, t_wall_k, props)?;
-    let re_per_m = rho_ref * u_e / mu_ref;
-    Ok(if re_per_m > 0.0 {
-        0.5 * CF_TURBULENT_COEFF * inv_fifth_root(re_per_m) * rho_ref * u_e * u_e
-    } else {
-        0.0
-    })
+///
+/// The same law with the reference state substituted, so that one evaluation has a single
+/// chain of one fifth root (the square root runs beside it) and no division: with
+/// rho* = p/(R T*), mu* = beta T*^(3/2) / (T* + S) (the seed's Sutherland law in kelvin:
+/// beta = 2.27e-8 slug/(ft s degR^(1/2)) over sqrt(5/9), S = 198.6 degR times 5/9) and
+/// Re*/x = rho* u / mu*,
+///
+/// `tau_w x^(1/5) = [c (R beta)^(1/5) / (2 R)] p u^2 (p u (T* + S))^(-1/5) / sqrt(T*)`,
+///
+/// and T* = T_e (1 + 0.032 M_e^2 - 0.58) + 0.58 T_w (Eckert's formula multiplied out).
+/// Equal to [`turbulent_flat_plate`]'s `tau_w x^(1/5)` to round-off (test
+/// `analytic_wall_shear_law_equals_the_flat_plate`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WallShearLaw {
+    /// c (R beta)^(1/5) / (2 R) (SI).
+    factor: f64,
+    /// Sutherland's constant (K).
+    sutherland_s_k: f64,
+}
+
+impl WallShearLaw {
+    pub fn new(props: &BoundaryLayerProps) -> WallShearLaw {
+        let slug_per_ft_s_to_pa_s = KG_PER_SLUG / M_PER_FT;
+        let beta = SUTHERLAND_COEFF_SEED_SLUG_FT_S * slug_per_ft_s_to_pa_s / K_PER_DEG_R.sqrt();
+        WallShearLaw {
+            factor: 0.5 * CF_TURBULENT_COEFF * (props.r_gas * beta).powf(0.2) / props.r_gas,
+            sutherland_s_k: SUTHERLAND_S_SEED_DEG_R * K_PER_DEG_R,
+        }
+    }
+
+    /// `tau_w x^(1/5)` (Pa m^(1/5)) under the edge state `edge` over a wall at `t_wall_k`; the
+    /// inputs checked as [`turbulent_flat_plate`] checks them.
+    #[inline]
+    pub fn times_run_fifth(&self, edge: &FlowState, t_wall_k: f64) -> ModelResult<f64> {
+        let finite = [edge.p_pa, edge.t_k, edge.mach, edge.v_m_s, t_wall_k]
+            .iter()
+            .fold(0.0, |acc, &v| acc + 0.0 * v)
+            == 0.0;
+        let positive = (edge.p_pa > 0.0) & (edge.t_k > 0.0) & (t_wall_k > 0.0);
+        if !(finite & positive) {
+            return Err(reference_state_error(edge, 1.0, t_wall_k));
+        }
+        let t_ref = edge.t_k
+            * (1.0 + ECKERT_MACH_COEFF * edge.mach * edge.mach - ECKERT_WALL_COEFF)
+            + ECKERT_WALL_COEFF * t_wall_k;
+        if t_ref <= 0.0 {
+            return Err(ModelError::InvalidInput(format!(
+                "Eckert reference temperature is not positive ({t_ref} K)"
+            )));
+        }
+        let u = edge.v_m_s.abs();
+        let pu = edge.p_pa * u;
+        // u = 0: no friction (the limit of tau_w as Re* -> 0)
+        Ok(if pu > 0.0 {
+            self.factor * pu * u * inv_fifth_root(pu * (t_ref + self.sutherland_s_k)) / t_ref.sqrt()
+        } else {
+            0.0
+        })
+    }
 }
 
 #[cfg(test)]
@@ -292,7 +339,61 @@ mod tests {
         assert!(message(turbulent_flat_plate(&edge, f64::NAN, 1000.0, &AIR))
             .contains("boundary-layer running length is not finite"));
         assert!(message(turbulent_flat_plate(&edge, 1.0, -1.0, &AIR)).contains("wall T (-1)"));
-        assert!(wall_shear_times_run_fifth(&edge, f64::NAN, &AIR).is_err());
+        let law = WallShearLaw::new(&AIR);
+        assert!(law.times_run_fifth(&edge, f64::NAN).is_err());
+        assert!(message(
+            law.times_run_fifth(&bad_edge, 1000.0)
+                .map(|_| unreachable_point())
+        )
+        .contains("edge Mach is not finite"));
+        assert!(message(
+            law.times_run_fifth(&edge, -1.0)
+                .map(|_| unreachable_point())
+        )
+        .contains("wall T (-1)"));
+    }
+
+    /// A point for the message checks above, which only read errors.
+    fn unreachable_point() -> BoundaryLayerPoint {
+        BoundaryLayerPoint {
+            t_ref_k: 0.0,
+            cf: 0.0,
+            tau_w_pa: 0.0,
+            t_recovery_k: 0.0,
+            h_w_m2k: 0.0,
+            q_conv_w_m2: 0.0,
+        }
+    }
+
+    /// The substituted shear law equals the flat plate's `tau_w x^(1/5)` (Eckert, Sutherland
+    /// and the 1/5 power law as written) to round-off over the edge states of the vehicle and
+    /// beyond: Mach 1.5-12, T_e 150-2500 K, p_e 10 Pa-1 MPa, T_w 200-2500 K, running length
+    /// 0.3-30 m; and is 0 at zero edge velocity.
+    #[test]
+    fn analytic_wall_shear_law_equals_the_flat_plate() {
+        // a few ulps from each of the two forms' dozen roundings
+        const ROUND_OFF: f64 = 4e-15;
+        let law = WallShearLaw::new(&AIR);
+        for &m in &[1.5, 3.0, 6.0, 8.0, 12.0] {
+            for &t in &[150.0, 230.0, 900.0, 2500.0] {
+                for &p in &[10.0, 2.0e3, 1.0e6] {
+                    for &tw in &[200.0, 700.0, 1400.0, 2500.0] {
+                        for &x in &[0.3, 4.0, 30.0] {
+                            let edge = FlowState::air(p, t, m);
+                            let plate = turbulent_flat_plate(&edge, x, tw, &AIR).unwrap();
+                            let want = plate.tau_w_pa * x.powf(0.2);
+                            let got = law.times_run_fifth(&edge, tw).unwrap();
+                            assert!(
+                                (got / want - 1.0).abs() < ROUND_OFF,
+                                "M {m} T {t} p {p} Tw {tw} x {x}: {got} {want}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+        let still = FlowState::air(2.0e3, 230.0, 0.0);
+        assert_eq!(law.times_run_fifth(&still, 700.0).unwrap(), 0.0);
     }
 
     /// The fifth root equals `powf(-0.2)` to 2 ulps over 60 decades (10^7 points through all

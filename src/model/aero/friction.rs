@@ -2,9 +2,7 @@
 //! [`crate::model::boundary_layer`] (Eckert reference temperature, seed 001 eqs. 19-24) averaged
 //! over the panel with the x^(-1/5) law.
 
-use crate::model::boundary_layer::{
-    inv_fifth_root, wall_shear_times_run_fifth, BoundaryLayerProps,
-};
+use crate::model::boundary_layer::{inv_fifth_root, WallShearLaw};
 use crate::model::error::ModelResult;
 use crate::model::flow::FlowState;
 
@@ -31,9 +29,9 @@ pub fn panel_mean_shear_pa(
     edge: &FlowState,
     run_factor: f64,
     t_wall_k: f64,
-    props: &BoundaryLayerProps,
+    law: &WallShearLaw,
 ) -> ModelResult<f64> {
-    Ok(wall_shear_times_run_fifth(edge, t_wall_k, props)? * run_factor)
+    Ok(law.times_run_fifth(edge, t_wall_k)? * run_factor)
 }
 
 #[cfg(test)]

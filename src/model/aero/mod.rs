@@ -49,7 +49,7 @@ pub mod options;
 mod panel;
 pub mod piston;
 pub mod waves;
-use crate::model::boundary_layer::BoundaryLayerProps;
+use crate::model::boundary_layer::{BoundaryLayerProps, WallShearLaw};
 use crate::model::config::section;
 use crate::model::constants::R_AIR;
 use crate::model::deformation::{BeamDeformation, BeamPoint};
@@ -296,6 +296,8 @@ pub struct Aero {
     elevator_runs: Vec<f64>,
     canard_runs: Vec<f64>,
     bl: BoundaryLayerProps,
+    /// The panels' skin-friction law (from `bl`).
+    shear: WallShearLaw,
 }
 
 /// Per-evaluation constants.
@@ -382,6 +384,7 @@ impl Aero {
             elevator_runs,
             canard_runs,
             bl,
+            shear: WallShearLaw::new(&bl),
         })
     }
 

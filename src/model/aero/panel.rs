@@ -143,7 +143,7 @@ impl Aero {
                 Some(i) => inp.wall.t_wall_panel_k(p.upper, i, p.s_m),
                 None => inp.wall.t_wall_k(p.upper, p.s_m),
             };
-            let tau = panel_mean_shear_pa(st, p.run_factor, t_w, &self.bl)?;
+            let tau = panel_mean_shear_pa(st, p.run_factor, t_w, &self.shear)?;
             let (sn, cs) = sin_cos;
             (tau * p.len_m * cs, tau * p.len_m * sn)
         } else {
