@@ -227,7 +227,7 @@ impl WallShearLaw {
 
     /// `tau_w x^(1/5)` (Pa m^(1/5)) under the edge state `edge` over a wall at `t_wall_k`; the
     /// inputs checked as [`turbulent_flat_plate`] checks them.
-    #[inline]
+    #[inline(always)]
     pub fn times_run_fifth(&self, edge: &FlowState, t_wall_k: f64) -> ModelResult<f64> {
         let finite = [edge.p_pa, edge.t_k, edge.mach, edge.v_m_s, t_wall_k]
             .iter()

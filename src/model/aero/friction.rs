@@ -25,6 +25,7 @@ fn four_fifths_power(x: f64) -> f64 {
 
 /// Mean wall shear (Pa) over a panel with the [`run_factor`] `run_factor` under the edge state
 /// `edge`, wall at `t_wall_k`: tau_w x^(1/5) times the mean of x^(-1/5).
+#[inline(always)]
 pub fn panel_mean_shear_pa(
     edge: &FlowState,
     run_factor: f64,

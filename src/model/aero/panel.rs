@@ -109,6 +109,7 @@ impl Panel {
 
 impl Aero {
     /// Steady, unsteady and viscous force on one panel under the local steady state `st`.
+    #[inline(always)]
     pub(super) fn panel_force(
         &self,
         ctx: &Ctx,
