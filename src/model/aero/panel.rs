@@ -219,6 +219,13 @@ pub(super) fn beam_at_each(
     out: &mut Vec<BeamPoint>,
 ) -> ModelResult<()> {
     d.at_each(stations_m, out);
+    // v * 0 is 0 for finite v and NaN otherwise: one test over all points in the usual case
+    let sum = out.iter().fold(0.0, |acc, b| {
+        acc + (b.w_m * 0.0 + b.slope * 0.0 + b.w_dot_m_s * 0.0 + b.slope_dot * 0.0)
+    });
+    if sum == 0.0 {
+        return Ok(());
+    }
     out.iter().try_for_each(check_beam)
 }
 

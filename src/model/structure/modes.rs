@@ -559,7 +559,8 @@ impl Modes {
                 }
             }
         }
-        for &(s, force) in points {
+        // a point without force adds nothing (a vehicle without a canard has one at station 0)
+        for &(s, force) in points.iter().filter(|p| p.1 != 0.0) {
             self.accumulate(s, force, out, &hint);
         }
         Ok(())
@@ -650,12 +651,14 @@ impl<'a> ModalDeformation<'a> {
 }
 
 impl ModalDeformation<'_> {
-    /// The modal sums at one station from the shape and slope of each mode there, `shape(i)`.
-    #[inline]
-    fn sum(&self, n: usize, shape: impl Fn(usize) -> [f64; 2]) -> BeamPoint {
+    /// The modal sums at one station from the shape and slope of each retained mode there, in
+    /// mode order.
+    #[inline(always)]
+    fn sum(&self, shapes: impl ExactSizeIterator<Item = [f64; 2]>) -> BeamPoint {
+        let n = shapes.len();
+        let (eta, eta_dot) = (&self.eta[..n], &self.eta_dot[..n]);
         let mut p = BeamPoint::default();
-        for (i, (e, ed)) in self.eta[..n].iter().zip(&self.eta_dot[..n]).enumerate() {
-            let [phi, dphi] = shape(i);
+        for ([phi, dphi], (e, ed)) in shapes.zip(eta.iter().zip(eta_dot)) {
             p.w_m += phi * e;
             p.slope += dphi * e;
             p.w_dot_m_s += phi * ed;
@@ -676,15 +679,12 @@ impl BeamDeformation for ModalDeformation<'_> {
     fn at(&self, s_m: f64) -> BeamPoint {
         let (modes, n) = (self.modes, self.retained());
         match modes.station(s_m, &self.hint) {
-            Some(k) => {
-                let t = modes.tabulated(k);
-                self.sum(n, |i| t[i])
-            }
+            Some(k) => self.sum(modes.tabulated(k)[..n].iter().copied()),
             None => {
                 let (v, _) = modes.located(s_m);
-                self.sum(n, |i| {
-                    [modes.interp(i, v.k, &v.w, 0), modes.interp(i, v.k, &v.w, 1)]
-                })
+                self.sum(
+                    (0..n).map(|i| [modes.interp(i, v.k, &v.w, 0), modes.interp(i, v.k, &v.w, 1)]),
+                )
             }
         }
     }
@@ -695,18 +695,17 @@ impl BeamDeformation for ModalDeformation<'_> {
     fn at_each(&self, stations_m: &[f64], out: &mut Vec<BeamPoint>) {
         out.clear();
         let (modes, n) = (self.modes, self.retained());
-        let table = &modes.stations_m;
+        let (table, count) = (&modes.stations_m, modes.count());
         let mut k = 0;
         for &s in stations_m {
             while k < table.len() && table[k] < s {
                 k += 1;
             }
-            out.push(if table.get(k) == Some(&s) {
-                let t = modes.tabulated(k);
-                self.sum(n, |i| t[i])
-            } else {
-                self.at(s)
-            });
+            if table.get(k) != Some(&s) {
+                out.push(self.at(s));
+                continue;
+            }
+            out.push(self.sum(modes.at_stations[k * count..][..n].iter().copied()));
         }
     }
 }
