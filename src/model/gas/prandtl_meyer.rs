@@ -126,8 +126,87 @@ fn invert_observed(
     )))
 }
 
+/// Order of the series of `z = 1 / beta` along the wave from the upstream state in [`expand`].
+const WAVE_SERIES_ORDER: usize = 5;
+/// Order of the series of a correction in [`expand`] (its step is small: see the tests).
+const WAVE_CORRECTION_ORDER: usize = 5;
+/// Largest first-order step `|dz| / z` of the series in [`expand`] (start or correction): beyond
+/// it (large turns, or Mach numbers near 1 where z changes fast) the safeguarded Newton inverse
+/// takes over. Below 1 it keeps the start inside the vacuum limit (see [`expand_counted`]).
+const WAVE_START_MAX_STEP: f64 = 0.8;
+/// Largest first-order step `|dz| / z` of a correction that may end the iteration (a larger one
+/// is taken, and followed by another correction).
+const WAVE_CORRECTION_MAX_STEP: f64 = 1e-3;
+/// A correction has converged when its last series term is below this times z: with the terms
+/// falling by the ratio `|dz| / z` (at most [`WAVE_CORRECTION_MAX_STEP`]), the terms left out
+/// are smaller still, far below the rounding of z.
+const WAVE_SERIES_TOL: f64 = 1e-17;
+/// Corrections (each one evaluation of nu, two arctangents) before [`expand`] falls back to the
+/// Newton inverse; one suffices at the turns the vehicle makes (see the tests).
+const WAVE_MAX_CORRECTIONS: usize = 3;
+/// Smallest upstream beta for the series path (M1 = sqrt(2)); below, the Newton inverse.
+const WAVE_MIN_BETA: f64 = 1.0;
+
+/// Taylor polynomial of order `N` of `z = 1 / beta` along a simple wave, at `nu0 + s` from
+/// `z0 = z(nu0)`. From `d beta / d nu = 1 / (d nu / d beta)` (see [`dnu_dbeta`]),
+/// `dz / dnu = -(h1 + g z^2 + h0 z^4)` with `h0 = (g+1)/2`, `h1 = (g-1)/2`: a polynomial, so the
+/// scaled coefficients `c_k = z^(k)(nu0) s^k / k!` follow by power-series arithmetic,
+/// `(k+1) c_(k+1) = -s (h1 [k = 0] + g S_k + h0 Q_k)` with `S = z^2`, `Q = S^2` (in z, nu is
+/// nearly linear at high Mach: `nu_max - nu ~ (k^2 - 1) z`). Returns the sum, `|c_1|` (the
+/// first-order step) and `|c_N|` (the last term, the size of what is left out).
+fn wave_series<const N: usize>(z0: f64, s: f64, gamma: f64) -> (f64, f64, f64) {
+    let (h0, h1) = (0.5 * (gamma + 1.0), 0.5 * (gamma - 1.0));
+    let mut c = [0.0; WAVE_SERIES_ORDER + 1];
+    let mut sq = [0.0; WAVE_SERIES_ORDER + 1];
+    debug_assert!(N <= WAVE_SERIES_ORDER);
+    c[0] = z0;
+    // Every inner loop runs over a constant range with the terms past k masked off, so that the
+    // compiler unrolls both levels into straight-line code; the Cauchy products of the squares
+    // take the symmetric halves, doubled, and the middle term.
+    for k in 0..N {
+        let mut half = 0.0;
+        for i in 0..N {
+            if 2 * i < k {
+                half += c[i] * c[k - i];
+            }
+        }
+        sq[k] = 2.0 * half + if k % 2 == 0 { c[k / 2] * c[k / 2] } else { 0.0 };
+        let mut half = 0.0;
+        for i in 0..N {
+            if 2 * i < k {
+                half += sq[i] * sq[k - i];
+            }
+        }
+        let quart = 2.0 * half
+            + if k % 2 == 0 {
+                sq[k / 2] * sq[k / 2]
+            } else {
+                0.0
+            };
+        let constant = if k == 0 { h1 } else { 0.0 };
+        c[k + 1] = -s * (constant + gamma * sq[k] + h0 * quart) * WAVE_RECIPROCALS[k];
+    }
+    let mut sum = c[N];
+    for k in (0..N).rev() {
+        sum += c[k];
+    }
+    (sum, c[1].abs(), c[N].abs())
+}
+
+/// `1 / (k + 1)` for the series recurrence of [`wave_series`].
+const WAVE_RECIPROCALS: [f64; WAVE_SERIES_ORDER] =
+    [1.0, 1.0 / 2.0, 1.0 / 3.0, 1.0 / 4.0, 1.0 / 5.0];
+
 /// Expansion through `turn_rad` >= 0 from Mach m1 (>= 1): the downstream Mach number.
 /// `ExpansionLimit` when nu(m1) + turn reaches the vacuum limit.
+///
+/// From `beta1 = sqrt(M1^2 - 1) >= 1` and turns well inside the vacuum limit, by series in
+/// `z = 1 / beta` ([`wave_series`]): a start from `z1` over the turn, then corrections from the
+/// start over the residual `nu(beta) - nu(beta1) - turn`, which the identity
+/// `atan a - atan b = atan((a - b) / (1 + a b))` (a, b > 0) gives from the difference
+/// `beta - beta1` without evaluating nu(M1). One correction reaches rounding at the vehicle's
+/// turns (two arctangents in all). Otherwise, and if a correction does not converge, the
+/// safeguarded Newton inverse of `nu(M1) + turn`. Equal to the Newton route to rounding.
 pub fn expand(m1: f64, turn_rad: f64, gamma: f64) -> ModelResult<f64> {
     require_finite(m1, "expansion upstream Mach")?;
     require_finite(turn_rad, "expansion turn angle")?;
@@ -145,22 +224,61 @@ pub fn expand(m1: f64, turn_rad: f64, gamma: f64) -> ModelResult<f64> {
         return Ok(m1);
     }
     require_gamma(gamma)?;
+    expand_counted(m1, turn_rad, gamma).0
+}
+
+/// [`expand`] past its input checks, with the number of corrections the series path took
+/// (`WAVE_MAX_CORRECTIONS + 1` when the Newton inverse answered; the tests read it).
+fn expand_counted(m1: f64, turn_rad: f64, gamma: f64) -> (ModelResult<f64>, usize) {
+    let b1 = (m1 * m1 - 1.0).sqrt();
+    if b1 >= WAVE_MIN_BETA {
+        let z1 = 1.0 / b1;
+        // |dz/dnu| <= h1 + g z1^2 + h0 z1^4 as z falls, so a first-order step below z1 keeps
+        // the turn inside the vacuum limit (nu_max - nu(M1) >= z1 / |dz/dnu|(z1)).
+        let (mut z, first, _) = wave_series::<WAVE_SERIES_ORDER>(z1, turn_rad, gamma);
+        if first <= WAVE_START_MAX_STEP * z1 {
+            let k = ((gamma + 1.0) / (gamma - 1.0)).sqrt();
+            for round in 1..=WAVE_MAX_CORRECTIONS {
+                if !(z > 0.0 && z.is_finite()) {
+                    break;
+                }
+                let b = 1.0 / z;
+                let (d, bb1) = (b - b1, b * b1);
+                let residual =
+                    k * (k * d / (k * k + bb1)).atan() - (d / (1.0 + bb1)).atan() - turn_rad;
+                let (next, first, last) = wave_series::<WAVE_CORRECTION_ORDER>(z, -residual, gamma);
+                if first.is_nan() || first > WAVE_START_MAX_STEP * z {
+                    break;
+                }
+                let converged =
+                    first <= WAVE_CORRECTION_MAX_STEP * z && last <= WAVE_SERIES_TOL * z;
+                z = next;
+                if converged && z > 0.0 {
+                    return (Ok((1.0 + z * z).sqrt() / z), round);
+                }
+            }
+        }
+    }
+    let fallback = WAVE_MAX_CORRECTIONS + 1;
     let target = nu(m1, gamma) + turn_rad;
     if target >= nu_max(gamma) {
-        return Err(ModelError::ExpansionLimit { mach: m1, turn_rad });
+        return (
+            Err(ModelError::ExpansionLimit { mach: m1, turn_rad }),
+            fallback,
+        );
     }
     // Start from the upstream state, one Newton step ahead: a few iterations for small turns.
-    let b1 = (m1 * m1 - 1.0).sqrt();
     let slope = dnu_dbeta(b1, gamma);
     if b1 > 0.1 && slope > 0.0 {
-        return invert(target, gamma, b1 + turn_rad / slope);
+        return (invert(target, gamma, b1 + turn_rad / slope), fallback);
     }
-    match mach_from_nu(target, gamma) {
+    let m2 = match mach_from_nu(target, gamma) {
         Err(ModelError::ExpansionLimit { .. }) => {
             Err(ModelError::ExpansionLimit { mach: m1, turn_rad })
         }
         other => other,
-    }
+    };
+    (m2, fallback)
 }
 
 /// d nu / dM (rad per unit Mach) = sqrt(M^2 - 1) / (M (1 + (g-1)/2 M^2)).
@@ -279,6 +397,58 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The series path of `expand` equals the Newton inverse of nu(M1) + turn (the safeguarded
+    /// route, tested above) to rounding, which nu's flattening magnifies like M2 (as above),
+    /// over Mach 1.5 to 50, turns from 1e-9 rad to 0.8 rad and three gammas; and it takes the
+    /// series path, with one correction, over the vehicle's large expansions (gamma = 1.4,
+    /// Mach 4 to 8, turns up to 0.35 rad: the aft body and the elevator's lee side).
+    #[test]
+    fn analytic_expansion_series_equals_newton() {
+        let mut series_taken = 0;
+        for &gamma in &[1.4, 1.3, 5.0 / 3.0] {
+            for &m1 in &[1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 12.0, 20.0, 50.0] {
+                for &turn in &[1e-9, 1e-3, 0.01, 0.05, 0.1, 0.2, 0.3, 0.35, 0.5, 0.8] {
+                    let target = nu(m1, gamma) + turn;
+                    if target >= nu_max(gamma) {
+                        continue;
+                    }
+                    let newton = mach_from_nu(target, gamma).unwrap();
+                    let (m2, corrections) = expand_counted(m1, turn, gamma);
+                    let m2 = m2.unwrap();
+                    let what =
+                        format!("g {gamma} M {m1} turn {turn}: {m2} {newton} ({corrections})");
+                    assert!((m2 / newton - 1.0).abs() < 4e-15 * newton, "{what}");
+                    if corrections <= WAVE_MAX_CORRECTIONS {
+                        series_taken += 1;
+                    }
+                    if gamma == 1.4 && (4.0..=8.0).contains(&m1) && turn <= 0.35 {
+                        assert_eq!(corrections, 1, "{what}");
+                    }
+                }
+            }
+        }
+        // most of the grid goes the series way (the rest: large turns at low Mach)
+        assert!(series_taken > 200, "{series_taken}");
+    }
+
+    /// The series path reports the vacuum limit like the Newton route (through its fallback)
+    /// and keeps the small-beta domain to Newton.
+    #[test]
+    fn analytic_expansion_series_limits() {
+        // nu_max - nu(4) = 1.4232 rad at gamma = 1.4
+        let room = nu_max(1.4) - nu(4.0, 1.4);
+        assert!(expand(4.0, room * (1.0 - 1e-6), 1.4).is_ok());
+        assert!(matches!(
+            expand(4.0, room * (1.0 + 1e-9), 1.4),
+            Err(ModelError::ExpansionLimit { .. })
+        ));
+        let (m2, corrections) = expand_counted(1.2, 0.01, 1.4);
+        assert_eq!(corrections, WAVE_MAX_CORRECTIONS + 1);
+        assert!(
+            (m2.unwrap() / mach_from_nu(nu(1.2, 1.4) + 0.01, 1.4).unwrap() - 1.0).abs() < 1e-14
+        );
     }
 
     /// The analytic derivative matches a central difference of nu.
