@@ -18,6 +18,12 @@
 //! corrected for rounding by at most two Newton steps on the theta-beta-M relation (see `polish`):
 //! without it the double root at zero deflection loses half the digits and turns of 1e-8 rad,
 //! which the flexible modes produce between panels, would show no pressure rise.
+//!
+//! The weak shock is first sought without the cubic's trigonometry: Halley's iteration on the
+//! theta-beta-M relation as a polynomial in `w = M^2 sin^2(beta) - 1` from its hypersonic
+//! small-disturbance solution (see `weak_w_halley`), equal to the closed form to rounding; the
+//! closed form answers where that does not converge fast (near the maximum deflection, at zero
+//! deflection, for a detached shock).
 
 use crate::model::error::{require_finite, ModelError, ModelResult};
 use crate::model::gas::normal_shock::{jump, require_gamma, total_pressure_jump};
@@ -103,6 +109,11 @@ fn solve(m1: f64, deflection_rad: f64, gamma: f64, branch: Branch) -> ModelResul
             "oblique shock deflection must be >= 0 (negative turns are expansions), got {deflection_rad} rad"
         )));
     }
+    if branch == Branch::Weak {
+        if let Some(w) = weak_w_halley(m1, deflection_rad, gamma) {
+            return Ok(from_w(m1, w, gamma));
+        }
+    }
     let Some(x) = sin2_beta(m1, deflection_rad, gamma, branch) else {
         return Err(ModelError::DetachedShock {
             mach: m1,
@@ -132,6 +143,114 @@ fn solve(m1: f64, deflection_rad: f64, gamma: f64, branch: Branch) -> ModelResul
         rho2_rho1: n.rho2_rho1,
         m2: n.m2 / turn,
     })
+}
+
+/// The shock with `w = M1^2 sin^2(beta) - 1 >= 0`: `p2/p1 = 1 + 2 g w / (g+1)` and
+/// `rho2/rho1 = (g+1)(1+w) / ((g+1) + (g-1) w)` (NACA 1135 eqs. 128-130 at the normal Mach
+/// number `sqrt(1 + w)`), `T2/T1` their quotient and `M2` from the conserved total temperature,
+/// `1 + (g-1)/2 M2^2 = (1 + (g-1)/2 M1^2) T1/T2`.
+fn from_w(m1: f64, w: f64, gamma: f64) -> ObliqueShock {
+    let (gp1, gm1) = (gamma + 1.0, gamma - 1.0);
+    let u = m1 * m1;
+    let p2_p1 = 1.0 + 2.0 * gamma * w / gp1;
+    let rho2_rho1 = gp1 * (1.0 + w) / (gp1 + gm1 * w);
+    let t2_t1 = p2_p1 / rho2_rho1;
+    let x2 = (1.0 + 0.5 * gm1 * u) / t2_t1;
+    ObliqueShock {
+        beta_rad: ((1.0 + w) / u).sqrt().asin(),
+        p2_p1,
+        t2_t1,
+        rho2_rho1,
+        m2: (2.0 * (x2 - 1.0) / gm1).sqrt(),
+    }
+}
+
+/// Iteration cap of [`weak_w_halley`] (two steps at the vehicle's shocks, three or four towards
+/// the maximum deflection; beyond, the closed form).
+const WEAK_HALLEY_MAX_ITER: usize = 4;
+/// Relative Newton step `|P / P'| / w` (about the relative error of `w`) below which
+/// [`weak_w_halley`] takes its last Halley step: the iteration converges cubically,
+/// `e_(k+1) <= C e_k^3` with C near 1 (the test `analytic_weak_halley_converges_cubically`
+/// bounds it by 2 up to 0.8 of the maximum deflection, by 1000 up to 0.999 of it), so the error
+/// left is about `1e-18`, below rounding (1e-15 at 0.999 of the maximum deflection).
+const WEAK_HALLEY_STEP_TOL: f64 = 1e-6;
+/// Smallest `tan(delta)` for [`weak_w_halley`]: its polynomial holds `tan^2 D^2`, which must not
+/// underflow (below it, and at zero deflection, the closed form).
+const WEAK_HALLEY_MIN_TAN: f64 = 1e-60;
+
+/// The weak root `w = M1^2 sin^2(beta) - 1` without the cubic's trigonometry, or `None` where
+/// the closed form is to answer (zero or tiny deflection, a poor start near the maximum
+/// deflection, or no convergence within [`WEAK_HALLEY_MAX_ITER`], e.g. a detached shock).
+///
+/// The theta-beta-M relation in `w` (see [`polish_weak`]), `t = tan(delta) = G(w)`, squared and
+/// cleared of the root and the denominator, is the cubic
+/// `P(w) = 4 w^2 (beta^2 - w) - t^2 (1 + w) (D - 2 w)^2 = 0`, `beta^2 = M1^2 - 1`,
+/// `D = (g+1) M1^2`, whose roots are the weak and the strong shock (`P' > 0` at the weak one,
+/// `P' < 0` at the strong one: P falls to -infinity) and a negative one (the relation with -t);
+/// `G > 0` on `(0, beta^2)`, so a root there with `P' > 0` is the weak shock. Start: the
+/// hypersonic small-disturbance form `4 beta^2 w^2 = t^2 D^2 (1 + w)` (the factors
+/// `1 - w/beta^2` and `(1 - 2w/D)^2` dropped), solved, then solved again with `t^2` scaled by
+/// those factors at the first solution (relative error 1e-2 at 17.5 deg and Mach 7.4); then
+/// Halley's iteration on the polynomial (cubic convergence, no square roots).
+fn weak_w_halley(m1: f64, delta: f64, gamma: f64) -> Option<f64> {
+    weak_w_halley_observed(m1, delta, gamma, |_| ())
+}
+
+/// [`weak_w_halley`], handing every iterate (before its step) to `observe` (the tests measure
+/// the order of convergence with it; in production it is a no-op that inlines away).
+fn weak_w_halley_observed(
+    m1: f64,
+    delta: f64,
+    gamma: f64,
+    mut observe: impl FnMut(f64),
+) -> Option<f64> {
+    // delta is finite and >= 0 here (checked by the caller)
+    if delta >= std::f64::consts::FRAC_PI_2 {
+        return None;
+    }
+    let t = delta.tan();
+    if t < WEAK_HALLEY_MIN_TAN {
+        return None;
+    }
+    let u = m1 * m1;
+    let b2 = u - 1.0;
+    let d = (gamma + 1.0) * u;
+    let t2 = t * t;
+    // 4 b2 w^2 - T^2 w - T^2 = 0 with T = t_eff D: the positive root, written without
+    // cancellation and without squaring T (no underflow)
+    let small_disturbance = |td: f64| td * (td + (td * td + 16.0 * b2).sqrt()) / (8.0 * b2);
+    let w0 = small_disturbance(t * d);
+    if w0.is_nan() || w0 >= b2 {
+        return None;
+    }
+    let e0 = 1.0 - 2.0 * w0 / d;
+    let mut w = small_disturbance(t * d * e0 / (1.0 - w0 / b2).sqrt());
+    if !(w > 0.0 && w < b2) {
+        return None;
+    }
+    // P(w) = a3 w^3 + a2 w^2 + a1 w + a0
+    let a3 = -4.0 * (1.0 + t2);
+    let a2 = 4.0 * b2 + 4.0 * t2 * (d - 1.0);
+    let a1 = -t2 * d * (d - 4.0);
+    let a0 = -t2 * d * d;
+    for _ in 0..WEAK_HALLEY_MAX_ITER {
+        observe(w);
+        let p = ((a3 * w + a2) * w + a1) * w + a0;
+        let dp = (3.0 * a3 * w + 2.0 * a2) * w + a1;
+        let ddp = 6.0 * a3 * w + 2.0 * a2;
+        // Converged when Newton's step (about the error of w) is small and P rises (the weak
+        // root, not a stationary point of P beyond the maximum deflection, where Halley's
+        // step also vanishes); the Halley step is still taken.
+        let converged = dp > 0.0 && p.abs() <= WEAK_HALLEY_STEP_TOL * w * dp;
+        w -= 2.0 * p * dp / (2.0 * dp * dp - p * ddp);
+        if !(w > 0.0 && w < b2) {
+            return None;
+        }
+        if converged {
+            return Some(w);
+        }
+    }
+    None
 }
 
 /// Removes the rounding of the closed-form root. Near zero deflection the weak root is a double
@@ -371,6 +490,93 @@ mod tests {
                         assert!((w_w / w_beta - 1.0).abs() < w_tol, "{what}");
                     }
                 }
+            }
+        }
+    }
+
+    /// Mach numbers, gammas and fractions of the maximum deflection of the Halley tests.
+    const HALLEY_MACH: [f64; 9] = [1.2, 1.5, 2.0, 3.0, 5.0, 7.4, 8.0, 15.0, 40.0];
+    const HALLEY_GAMMA: [f64; 3] = [1.4, 1.3, 5.0 / 3.0];
+    const HALLEY_FRACTION: [f64; 14] = [
+        1e-10, 1e-6, 1e-3, 0.01, 0.1, 0.3, 0.5, 0.7, 0.8, 0.85, 0.9, 0.95, 0.99, 0.999,
+    ];
+
+    /// Wherever the Halley route answers, it equals the closed form polished in `w` (tested
+    /// above against the theta-beta-M relation and the polish in beta): `sin^2(beta)` to
+    /// 3e-15 and `w` to 1e-12 from 1e-3 of the maximum deflection, as the polish test, and to
+    /// 1e-9 beyond 0.9 of it, where the closed form is that far off; and it answers up to 0.8
+    /// of the maximum deflection at every Mach number and gamma (beyond, its start may be
+    /// poor and the closed form answers).
+    #[test]
+    fn analytic_weak_halley_equals_closed_form() {
+        for &gamma in &HALLEY_GAMMA {
+            for &m in &HALLEY_MACH {
+                let (dmax, _) = max_deflection(m, gamma);
+                for &f in &HALLEY_FRACTION {
+                    let delta = f * dmax;
+                    let Some(w) = weak_w_halley(m, delta, gamma) else {
+                        assert!(f > 0.8, "g {gamma} M {m} f {f}: no Halley root");
+                        continue;
+                    };
+                    let x0 = sin2_beta(m, delta, gamma, Branch::Weak).unwrap();
+                    let x_closed = polish_weak(m, delta, gamma, x0);
+                    let x = (1.0 + w) / (m * m);
+                    let what = format!("g {gamma} M {m} f {f}: {x} {x_closed}");
+                    let (x_tol, w_tol) = if f <= 0.9 {
+                        (3e-15, 1e-12)
+                    } else {
+                        (1e-9, 1e-9)
+                    };
+                    assert!((x / x_closed - 1.0).abs() < x_tol, "{what}");
+                    if f >= 1e-3 {
+                        let w_closed = m * m * x_closed - 1.0;
+                        assert!((w / w_closed - 1.0).abs() < w_tol, "{what}");
+                    }
+                }
+            }
+        }
+    }
+
+    /// Halley's iteration converges cubically: once the relative error e_k of w is below 1e-2,
+    /// e_(k+1) <= C e_k^3 with C = 2 up to 0.8 of the maximum deflection (scanned: 1.5), and
+    /// C = 1000 up to 0.999 of it (scanned: 3.1 at 0.9, 46 at 0.99, 640 at 0.999: the weak and
+    /// strong roots approach each other), so that after the last step the error is below
+    /// `C (1e-6)^3` = 1e-15 even there. Pairs whose next error is at rounding level (below
+    /// 1e-14) carry no information; errors are against the converged root (equal to the
+    /// closed form, test above). At the
+    /// vehicle's shocks (gamma 1.4, Mach 4 to 8, deflections up to 0.31 rad: the bow, the
+    /// ramps, the elevator at 17.7 deg) it takes two steps.
+    #[test]
+    fn analytic_weak_halley_converges_cubically() {
+        const ASYMPTOTIC: f64 = 1e-2;
+        const ROUND_OFF: f64 = 1e-14;
+        for &gamma in &HALLEY_GAMMA {
+            for &m in &HALLEY_MACH {
+                let (dmax, _) = max_deflection(m, gamma);
+                for &f in &HALLEY_FRACTION {
+                    let mut iterates = Vec::new();
+                    let Some(w) = weak_w_halley_observed(m, f * dmax, gamma, |w| iterates.push(w))
+                    else {
+                        continue;
+                    };
+                    let cubic_c = if f <= 0.8 { 2.0 } else { 1e3 };
+                    let errors: Vec<f64> = iterates.iter().map(|v| (v / w - 1.0).abs()).collect();
+                    for pair in errors.windows(2) {
+                        if pair[0] < ASYMPTOTIC && pair[1] > ROUND_OFF {
+                            assert!(
+                                pair[1] <= cubic_c * pair[0].powi(3),
+                                "g {gamma} M {m} f {f}: {errors:?}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+        for &m in &[4.0, 5.0, 6.0, 7.4, 8.0] {
+            for &delta in &[1e-3, 0.0123, 0.05, 0.1, 0.145, 0.2, 0.25, 0.31] {
+                let mut steps = 0;
+                assert!(weak_w_halley_observed(m, delta, 1.4, |_| steps += 1).is_some());
+                assert!(steps <= 2, "M {m} delta {delta}: {steps} steps");
             }
         }
     }
