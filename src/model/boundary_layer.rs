@@ -67,27 +67,36 @@ pub fn viscosity_sutherland_seed(t_k: f64) -> f64 {
 }
 
 /// Start of [`inv_fifth_root`]: the bits of `x^(-1/5)` from those of `x` read as a (scaled,
-/// offset) base-2 logarithm: `bits(y) = (6/5) bits(1) - bits(x) / 5`, relative error below 8 %.
-const INV_FIFTH_ROOT_MAGIC: u64 = 0x3FF0_0000_0000_0000 / 5 * 6;
-/// Refinement steps of [`inv_fifth_root`]: cubically convergent, 8e-2 -> 6e-3 -> 2e-6 -> 1e-16
-/// (the error after a step is about 11 times the cube of the one before).
-const INV_FIFTH_ROOT_STEPS: usize = 3;
+/// offset) base-2 logarithm, `bits(y) = C - bits(x) / 5`, with `C` chosen for the smallest
+/// largest relative error, 3.14e-2 (scanned over the five binades `[1, 32)`, where the error
+/// repeats: see the tests; `(6/5) bits(1)` gives 0 to 7.3e-2).
+const INV_FIFTH_ROOT_MAGIC: u64 = 0x4CB8_A8F5_C28F_5C26;
+/// Taylor coefficients of `(1 - r)^(-1/5)`, `a_n = a_(n-1) (n - 4/5) / n`: 1, 1/5, 3/25, 11/125,
+/// 44/625.
+const FIFTH_ROOT_SERIES: [f64; 5] = [1.0, 0.2, 0.12, 0.088, 0.0704];
 
-/// `x^(-1/5)` for `x > 0`, to about 1 ulp, without `powf`: from the logarithmic start above,
-/// [`INV_FIFTH_ROOT_STEPS`] steps of `y <- y (1 + r/5 + 3 r^2/25)` with `r = 1 - x y^5` (the
-/// series of `(1 - r)^(-1/5)`, truncated after r^2). Zero, subnormal and non-finite `x` take
-/// `powf`.
+/// One refinement of `y ~ x^(-1/5)`: `y <- y (1 - r)^(-1/5)` with `r = 1 - x y^5`, the series
+/// truncated after `r^Q` (relative error left about `a_(Q+1) |r|^(Q+1)`, `|r| ~ 5 e`).
+#[inline(always)]
+fn fifth_root_step<const Q: usize>(x: f64, y: f64) -> f64 {
+    let y2 = y * y;
+    let r = 1.0 - x * (y2 * y2 * y);
+    let mut p = FIFTH_ROOT_SERIES[Q];
+    for k in (1..Q).rev() {
+        p = FIFTH_ROOT_SERIES[k] + r * p;
+    }
+    y + y * r * p
+}
+
+/// `x^(-1/5)` for `x > 0`, to 1 ulp, without `powf`: from the logarithmic start above (error
+/// below 3.2e-2, |r| below 0.17), a step truncated after r^3 (error left about 5e-5) and one
+/// after r^4 (below 1e-19: rounding). Zero, subnormal and non-finite `x` take `powf`.
 pub fn inv_fifth_root(x: f64) -> f64 {
     if !(x.is_normal() && x > 0.0) {
         return x.powf(-0.2);
     }
-    let mut y = f64::from_bits(INV_FIFTH_ROOT_MAGIC - x.to_bits() / 5);
-    for _ in 0..INV_FIFTH_ROOT_STEPS {
-        let y2 = y * y;
-        let r = 1.0 - x * (y2 * y2 * y);
-        y += y * r * (0.2 + 0.12 * r);
-    }
-    y
+    let y = f64::from_bits(INV_FIFTH_ROOT_MAGIC - x.to_bits() / 5);
+    fifth_root_step::<4>(x, fifth_root_step::<3>(x, y))
 }
 
 /// Eckert reference temperature T* (K) for edge temperature `t_e_k`, edge Mach `m_e` and wall
@@ -317,5 +326,26 @@ mod tests {
         }
         assert_eq!(inv_fifth_root(32.0), 0.5);
         assert!(inv_fifth_root(0.0).is_infinite() && inv_fifth_root(f64::NAN).is_nan());
+    }
+
+    /// The fifth root is exactly scale-invariant, `f(x 2^(5k)) = f(x) 2^(-k)` bit for bit,
+    /// from 2^-1020 to 2^1020: the start's bits shift by exactly `k` binades (integer division
+    /// of `bits(x) + 5 k 2^52` by 5) and every later operation scales exactly (no intermediate
+    /// leaves the normal range), so the five binades scanned above cover every exponent.
+    #[test]
+    fn analytic_inv_fifth_root_scale_invariant() {
+        let n = 20_000;
+        for i in 0..n {
+            let x = 1.0 + 31.0 * (i as f64 + 0.5) / n as f64;
+            let y = inv_fifth_root(x);
+            for k in -204..=203 {
+                let scaled = inv_fifth_root(x * 2.0_f64.powi(5 * k));
+                assert_eq!(
+                    scaled.to_bits(),
+                    (y * 2.0_f64.powi(-k)).to_bits(),
+                    "x {x} k {k}"
+                );
+            }
+        }
     }
 }
