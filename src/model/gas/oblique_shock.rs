@@ -96,18 +96,14 @@ pub fn deflection_of(m1: f64, beta_rad: f64, gamma: f64) -> f64 {
 }
 
 fn solve(m1: f64, deflection_rad: f64, gamma: f64, branch: Branch) -> ModelResult<ObliqueShock> {
-    require_finite(m1, "oblique shock upstream Mach")?;
-    require_finite(deflection_rad, "oblique shock deflection")?;
-    require_gamma(gamma)?;
-    if m1 <= 1.0 {
-        return Err(ModelError::InvalidInput(format!(
-            "oblique shock needs a supersonic upstream Mach number, got {m1}"
-        )));
-    }
-    if deflection_rad < 0.0 {
-        return Err(ModelError::InvalidInput(format!(
-            "oblique shock deflection must be >= 0 (negative turns are expansions), got {deflection_rad} rad"
-        )));
+    // one test on the happy path (finite, supersonic, deflection >= 0, gamma above 1)
+    let usual = m1 > 1.0
+        && m1 < f64::INFINITY
+        && (0.0..f64::INFINITY).contains(&deflection_rad)
+        && gamma > 1.0
+        && gamma < f64::INFINITY;
+    if !usual {
+        return Err(input_error(m1, deflection_rad, gamma));
     }
     if branch == Branch::Weak {
         if let Some(w) = weak_w_halley(m1, deflection_rad, gamma) {
@@ -143,6 +139,27 @@ fn solve(m1: f64, deflection_rad: f64, gamma: f64, branch: Branch) -> ModelResul
         rho2_rho1: n.rho2_rho1,
         m2: n.m2 / turn,
     })
+}
+
+/// Why [`solve`] rejected its inputs (checked in this order: Mach finite, deflection finite,
+/// gamma, Mach supersonic, deflection not negative).
+#[cold]
+fn input_error(m1: f64, deflection_rad: f64, gamma: f64) -> ModelError {
+    let first = require_finite(m1, "oblique shock upstream Mach")
+        .and_then(|_| require_finite(deflection_rad, "oblique shock deflection"))
+        .and_then(|_| require_gamma(gamma));
+    if let Err(e) = first {
+        return e;
+    }
+    if m1 <= 1.0 {
+        return ModelError::InvalidInput(format!(
+            "oblique shock needs a supersonic upstream Mach number, got {m1}"
+        ));
+    }
+    // what is left of the tests in `solve`: a negative deflection
+    ModelError::InvalidInput(format!(
+        "oblique shock deflection must be >= 0 (negative turns are expansions), got {deflection_rad} rad"
+    ))
 }
 
 /// The shock with `w = M1^2 sin^2(beta) - 1 >= 0`: `p2/p1 = 1 + 2 g w / (g+1)` and

@@ -154,6 +154,7 @@ const WAVE_MIN_BETA: f64 = 1.0;
 /// `(k+1) c_(k+1) = -s (h1 [k = 0] + g S_k + h0 Q_k)` with `S = z^2`, `Q = S^2` (in z, nu is
 /// nearly linear at high Mach: `nu_max - nu ~ (k^2 - 1) z`). Returns the sum, `|c_1|` (the
 /// first-order step) and `|c_N|` (the last term, the size of what is left out).
+#[inline(always)]
 fn wave_series<const N: usize>(z0: f64, s: f64, gamma: f64) -> (f64, f64, f64) {
     let (h0, h1) = (0.5 * (gamma + 1.0), 0.5 * (gamma - 1.0));
     let mut c = [0.0; WAVE_SERIES_ORDER + 1];
@@ -208,6 +209,22 @@ const WAVE_RECIPROCALS: [f64; WAVE_SERIES_ORDER] =
 /// turns (two arctangents in all). Otherwise, and if a correction does not converge, the
 /// safeguarded Newton inverse of `nu(M1) + turn`. Equal to the Newton route to rounding.
 pub fn expand(m1: f64, turn_rad: f64, gamma: f64) -> ModelResult<f64> {
+    // one test on the happy path (finite, supersonic, a positive turn, gamma above 1)
+    let usual = (1.0..f64::INFINITY).contains(&m1)
+        && turn_rad > 0.0
+        && turn_rad < f64::INFINITY
+        && gamma > 1.0
+        && gamma < f64::INFINITY;
+    if usual {
+        expand_counted(m1, turn_rad, gamma).0
+    } else {
+        expand_checked(m1, turn_rad, gamma)
+    }
+}
+
+/// [`expand`] with its inputs checked one by one: the errors, and the zero turn.
+#[cold]
+fn expand_checked(m1: f64, turn_rad: f64, gamma: f64) -> ModelResult<f64> {
     require_finite(m1, "expansion upstream Mach")?;
     require_finite(turn_rad, "expansion turn angle")?;
     if m1 < 1.0 {
@@ -239,7 +256,7 @@ fn expand_counted(m1: f64, turn_rad: f64, gamma: f64) -> (ModelResult<f64>, usiz
         if first <= WAVE_START_MAX_STEP * z1 {
             let k = ((gamma + 1.0) / (gamma - 1.0)).sqrt();
             for round in 1..=WAVE_MAX_CORRECTIONS {
-                if !(z > 0.0 && z.is_finite()) {
+                if !(z > 0.0 && z < f64::INFINITY) {
                     break;
                 }
                 let b = 1.0 / z;
