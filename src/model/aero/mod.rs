@@ -210,6 +210,9 @@ pub struct AeroOutputs {
     /// [`Aero::evaluate_after`].
     fuselage_stage: Option<FuselageStage>,
     aftbody_march: Option<March>,
+    /// The steady states on the upper and lower panel of each station from the last march
+    /// (work space).
+    marched: Vec<[FlowState; 2]>,
 }
 
 /// The march over the fuselage stations as it stands before station `next`: the two surfaces'
@@ -664,7 +667,69 @@ impl Aero {
     /// Marches the upper and lower fuselage surfaces from `m` to the tail, adding their forces,
     /// pressures, beam loads and boundary-layer edges, and the streams that reach the control
     /// surfaces; keeps the march at the first aftbody station in `out` (the beam in `out.beam`).
+    ///
+    /// Two passes: the march (two chains of turns, each waiting for the one before it) records
+    /// the steady states of each station, then the panel forces, which depend on nothing but
+    /// their own station, are added in the order of the stations. Apart, the forces' long
+    /// chains (the friction law's fifth root) of neighbouring panels overlap in the processor.
     fn fuselage(
+        &self,
+        ctx: &Ctx,
+        exit: &FlowState,
+        m: &mut March,
+        out: &mut AeroOutputs,
+    ) -> ModelResult<()> {
+        let first = m.next;
+        self.march_states(ctx, exit, m, out)?;
+        let g = &self.geometry;
+        let stations = intervals(&self.breaks).zip(&self.rigid_panels).enumerate();
+        for (i, ((s0, s1, sm), (rigid_upper, rigid_lower, part))) in stations.skip(first) {
+            if let Some(cp) = out.aftbody_march.as_mut().filter(|cp| cp.next == i) {
+                cp.sums = m.sums;
+                cp.means = m.means;
+                cp.panels = out.panels.len();
+                cp.edges = out.edges.len();
+            }
+            let (sums, means) = (&mut m.sums, &mut m.means);
+            let [upper_state, lower_state] = out.marched[i];
+            let ds = s1 - s0;
+            let beam = out.beam[i];
+            let turn = SlopeTurn::new(beam.slope);
+            // upper surface, from the nose
+            let pu = Panel::fuselage(true, i, sm, rigid_upper, &beam, &turn);
+            let fu = self.panel_force(ctx, &pu, &upper_state)?;
+            sums.add(&fu, (pu.s_m, pu.z_m), ctx.cg);
+            if sm < g.forebody_m {
+                means.upper_fore.add(fu.p_total, pu.len_m);
+            } else {
+                means.upper_aft.add(fu.p_total, pu.len_m);
+            }
+            push_edge(&mut out.edges, &pu, &upper_state, fu.p_total);
+            // lower surface
+            let mean = match part {
+                LowerPart::Forebody => &mut means.lower_fore,
+                LowerPart::Nacelle => &mut means.nacelle,
+                LowerPart::Aftbody => &mut means.aftbody,
+            };
+            let pl = Panel::fuselage(false, i, sm, rigid_lower, &beam, &turn);
+            let fl = self.panel_force(ctx, &pl, &lower_state)?;
+            sums.add(&fl, (pl.s_m, pl.z_m), ctx.cg);
+            mean.add(fl.p_total, pl.len_m);
+            push_edge(&mut out.edges, &pl, &lower_state, fl.p_total);
+            out.panels.push(PanelLoad {
+                s_m: sm,
+                ds_m: ds,
+                fz_n_per_m: (fu.fz() + fl.fz()) / ds,
+            });
+        }
+        Ok(())
+    }
+
+    /// The march of [`Aero::fuselage`] from `m` to the tail: the steady states on the upper and
+    /// lower panel of each station into `out.marched`, the streams that reach the control
+    /// surfaces into `m`, and the march at the first aftbody station into `out.aftbody_march`
+    /// (the force pass fills in its sums and counts).
+    fn march_states(
         &self,
         ctx: &Ctx,
         exit: &FlowState,
@@ -680,12 +745,11 @@ impl Aero {
         let shock_outside_lip = self.options.nacelle_inflow == NacelleInflow::ShockLayer
             && inp.forebody.shock_angle_rad > inp.forebody.lip_z_m.atan2(inp.forebody.lip_x_m);
         let canard_s = g.canard.map(|c| c.hinge_s_m);
+        out.marched.truncate(m.next);
         let stations = intervals(&self.breaks).zip(&self.rigid_panels).enumerate();
         for (i, ((s0, s1, sm), (rigid_upper, rigid_lower, part))) in stations.skip(m.next) {
             if *part == LowerPart::Aftbody && out.aftbody_march.is_none() {
                 m.next = i;
-                m.panels = out.panels.len();
-                m.edges = out.edges.len();
                 out.aftbody_march = Some(*m);
             }
             let March {
@@ -694,32 +758,16 @@ impl Aero {
                 prev_part,
                 reuse,
                 local,
-                sums,
-                means,
                 ..
             } = m;
-            let ds = s1 - s0;
-            let beam = out.beam[i];
-            let turn = SlopeTurn::new(beam.slope);
+            let slope = out.beam[i].slope;
+            // the panels' directions to the freestream (Panel::theta)
+            let theta_upper = -((rigid_upper.rigid.1 + slope) + alpha);
+            let theta_lower = (rigid_lower.rigid.1 + slope) + alpha;
             // upper surface, from the nose
-            let pu = Panel::fuselage(true, i, sm, rigid_upper, &beam, &turn);
-            upper.turn_to(pu.theta(alpha))?;
-            let fu = self.panel_force(ctx, &pu, &upper.state)?;
-            sums.add(&fu, (pu.s_m, pu.z_m), ctx.cg);
-            if sm < g.forebody_m {
-                means.upper_fore.add(fu.p_total, pu.len_m);
-            } else {
-                means.upper_aft.add(fu.p_total, pu.len_m);
-            }
-            push_edge(out, &pu, &upper.state, fu.p_total);
+            upper.turn_to(theta_upper)?;
             // lower surface
             let part = *part;
-            let mean = match part {
-                LowerPart::Forebody => &mut means.lower_fore,
-                LowerPart::Nacelle => &mut means.nacelle,
-                LowerPart::Aftbody => &mut means.aftbody,
-            };
-            let pl = Panel::fuselage(false, i, sm, rigid_lower, &beam, &turn);
             let state = match part {
                 LowerPart::Forebody | LowerPart::Nacelle => {
                     if part == LowerPart::Nacelle
@@ -729,7 +777,6 @@ impl Aero {
                         // the nacelle underside starts afresh in the freestream at the cowl lip
                         *lower = Marcher::new(fs, gamma, R_AIR);
                     }
-                    let theta = pl.theta(alpha);
                     // the lower forebody as `forebody_recorded` marched it, while the angles agree
                     let recorded = if *reuse && part == LowerPart::Forebody {
                         out.forebody_march.panels.get(i).copied()
@@ -737,13 +784,13 @@ impl Aero {
                         None
                     };
                     match recorded {
-                        Some((t, state)) if t == theta => {
+                        Some((t, state)) if t == theta_lower => {
                             lower.state = state;
-                            lower.theta_rad = theta;
+                            lower.theta_rad = theta_lower;
                         }
                         _ => {
                             *reuse = false;
-                            lower.turn_to(theta)?;
+                            lower.turn_to(theta_lower)?;
                         }
                     }
                     if part == LowerPart::Nacelle {
@@ -761,23 +808,15 @@ impl Aero {
                 local.canard = Some([
                     Stream {
                         state,
-                        theta_rad: pl.theta(alpha),
+                        theta_rad: theta_lower,
                     },
                     Stream {
                         state: upper.state,
-                        theta_rad: pu.theta(alpha),
+                        theta_rad: theta_upper,
                     },
                 ]);
             }
-            let fl = self.panel_force(ctx, &pl, &state)?;
-            sums.add(&fl, (pl.s_m, pl.z_m), ctx.cg);
-            mean.add(fl.p_total, pl.len_m);
-            push_edge(out, &pl, &state, fl.p_total);
-            out.panels.push(PanelLoad {
-                s_m: sm,
-                ds_m: ds,
-                fz_n_per_m: (fu.fz() + fl.fz()) / ds,
-            });
+            out.marched.push([upper.state, state]);
         }
         m.next = self.rigid_panels.len();
         Ok(())
@@ -891,8 +930,8 @@ fn intervals(breaks: &[f64]) -> impl Iterator<Item = (f64, f64, f64)> + '_ {
     breaks.windows(2).map(|w| (w[0], w[1], 0.5 * (w[0] + w[1])))
 }
 
-fn push_edge(out: &mut AeroOutputs, p: &Panel, st: &FlowState, p_total: f64) {
-    out.edges.push(SurfaceEdge {
+fn push_edge(edges: &mut Vec<SurfaceEdge>, p: &Panel, st: &FlowState, p_total: f64) {
+    edges.push(SurfaceEdge {
         upper: p.upper,
         s_m: p.s_m,
         run_length_m: 0.5 * (p.run0_m + p.run1_m),
