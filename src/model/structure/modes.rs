@@ -10,7 +10,8 @@ use crate::model::deformation::{BeamDeformation, BeamPoint};
 use crate::model::error::{ModelError, ModelResult};
 use std::cell::Cell;
 
-/// The basis evaluated where the solver needs it, prepared once per structure.
+/// The basis evaluated where the solver needs it, prepared once per structure, laid out for
+/// the loops that read it: contiguous runs of f64 that vectorize.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct BasisTables {
     /// Number of basis functions (rigid + flexible).
@@ -19,16 +20,59 @@ pub(crate) struct BasisTables {
     pub length_m: f64,
     /// Quadrature weights (m).
     pub weights_m: Vec<f64>,
-    /// Basis at the quadrature nodes, node-major: `[q * n_basis + j]`.
-    pub at_nodes: Vec<ShapeDerivs>,
+    /// Basis values and curvatures (1/m^2) at the quadrature nodes, node-major:
+    /// `[q * n_basis + j]` (the mass and the stiffness matrix read one each).
+    value_at_nodes: Vec<f64>,
+    curvature_at_nodes: Vec<f64>,
     /// Number of intervals of the uniform shape grid over [0, L].
     pub grid_intervals: usize,
-    /// Basis at the grid points, point-major: `[k * n_basis + j]`; point 0 is the nose.
-    pub at_grid: Vec<ShapeDerivs>,
+    /// Basis at the grid points, basis-major and flat: value, slope and curvature of basis
+    /// function `j` at point `k` are `[(j * (grid_intervals + 1) + k) * 3 + 0..3]` (a mode's grid
+    /// is then a sum of contiguous runs, one per basis function); point 0 is the nose.
+    grid_by_basis: Vec<f64>,
     /// Stations (m, sorted, distinct) at which every solution tabulates its interpolated shapes
     /// and slopes ([`Modes`]): the fixed stations the aerodynamics and the generalized forces
     /// read at every evaluation.
     pub stations_m: Vec<f64>,
+}
+
+impl BasisTables {
+    /// The tables from the basis at the quadrature nodes (`at_nodes`, node-major
+    /// `[q * n_basis + j]`, with the quadrature `weights_m`) and at the `grid_intervals + 1`
+    /// grid points (`at_grid`, point-major `[k * n_basis + j]`); no tabulated stations.
+    pub fn new(
+        n_basis: usize,
+        length_m: f64,
+        weights_m: Vec<f64>,
+        at_nodes: &[ShapeDerivs],
+        grid_intervals: usize,
+        at_grid: &[ShapeDerivs],
+    ) -> BasisTables {
+        let points = grid_intervals + 1;
+        let mut grid_by_basis = vec![0.0; 3 * n_basis * points];
+        for (k, point) in at_grid.chunks_exact(n_basis.max(1)).enumerate() {
+            for (j, d) in point.iter().enumerate() {
+                let at = (j * points + k) * 3;
+                grid_by_basis[at..at + 3].copy_from_slice(d);
+            }
+        }
+        BasisTables {
+            n_basis,
+            length_m,
+            weights_m,
+            value_at_nodes: at_nodes.iter().map(|d| d[0]).collect(),
+            curvature_at_nodes: at_nodes.iter().map(|d| d[2]).collect(),
+            grid_intervals,
+            grid_by_basis,
+            stations_m: Vec::new(),
+        }
+    }
+
+    /// Value, slope and curvature of basis function `j` on the grid, flat (3 per point).
+    fn grid_of(&self, j: usize) -> &[f64] {
+        let len = 3 * (self.grid_intervals + 1);
+        &self.grid_by_basis[j * len..(j + 1) * len]
+    }
 }
 
 /// Retained flexible modes of one eigen-solution, normalised to a nose deflection of +1 and
@@ -174,7 +218,7 @@ pub(crate) fn solve_into(
             *cj = w.v[j * nb + idx];
         }
         eigen::solve_lower_transposed(&w.l, nb, coef);
-        let nose: f64 = (0..nb).map(|j| coef[j] * tables.at_grid[j][0]).sum();
+        let nose: f64 = (0..nb).map(|j| coef[j] * tables.grid_of(j)[0]).sum();
         let nose_moves = nose.abs() * total_mass.sqrt() > MIN_NOSE_AMPLITUDE;
         let scale = if nose_moves { nose } else { 1.0 };
         coef.iter_mut().for_each(|cj| *cj /= scale);
@@ -207,22 +251,27 @@ pub(crate) fn solve_into(
 }
 
 /// Mass and stiffness matrices (seed 001 eqs. 26-27) by the composite quadrature, into
-/// `w.m` and `w.k`.
+/// `w.m` and `w.k`: node by node, each row's upper triangle gains a contiguous run (the sums
+/// over the nodes in node order, as every entry always had them). The rigid shapes have no
+/// curvature (exact zeros in the tables), so their rows and columns of the stiffness stay zero
+/// and are not summed.
 fn assemble(tables: &BasisTables, w: &mut ModeWork) {
     let nb = tables.n_basis;
     let m = sized(&mut w.m, nb * nb, 0.0);
     let k = sized(&mut w.k, nb * nb, 0.0);
-    let per_node = tables.at_nodes.chunks_exact(nb);
-    for (((phi, wq), mq), eq) in per_node.zip(&tables.weights_m).zip(&w.mass_q).zip(&w.ei_q) {
+    if nb == 0 {
+        return;
+    }
+    let values = tables.value_at_nodes.chunks_exact(nb);
+    let curvatures = tables.curvature_at_nodes.chunks_exact(nb);
+    let per_node = values.zip(curvatures).zip(&tables.weights_m);
+    for (((phi, curv), wq), (mq, eq)) in per_node.zip(w.mass_q.iter().zip(&w.ei_q)) {
         let (wm, wk) = (wq * mq, wq * eq);
-        let rows = m.chunks_exact_mut(nb).zip(k.chunks_exact_mut(nb));
-        for (i, ((m_row, k_row), phi_i)) in rows.zip(phi).enumerate() {
-            let (vi, ci) = (wm * phi_i[0], wk * phi_i[2]);
-            let (m_row, k_row, phi_j) = (&mut m_row[i..], &mut k_row[i..], &phi[i..]);
-            for j in 0..phi_j.len().min(m_row.len()).min(k_row.len()) {
-                m_row[j] += vi * phi_j[j][0];
-                k_row[j] += ci * phi_j[j][2];
-            }
+        for i in 0..nb {
+            add_scaled(&mut m[i * nb + i..(i + 1) * nb], wm * phi[i], &phi[i..]);
+        }
+        for i in RIGID_SHAPES.min(nb)..nb {
+            add_scaled(&mut k[i * nb + i..(i + 1) * nb], wk * curv[i], &curv[i..]);
         }
     }
     for i in 0..nb {
@@ -230,6 +279,15 @@ fn assemble(tables: &BasisTables, w: &mut ModeWork) {
             m[i * nb + j] = m[j * nb + i];
             k[i * nb + j] = k[j * nb + i];
         }
+    }
+}
+
+/// `y += a x` entry by entry (over the shorter of the two). Not inlined: as a function of its
+/// own the slices cannot overlap, and the loop vectorizes.
+#[inline(never)]
+fn add_scaled(y: &mut [f64], a: f64, x: &[f64]) {
+    for (y, x) in y.iter_mut().zip(x) {
+        *y += a * x;
     }
 }
 
@@ -316,14 +374,14 @@ fn build(tables: &BasisTables, w: &ModeWork, zeta: f64, modes: &mut Modes) {
         modes.coefficients.extend(coef.iter().map(|cj| cj * sign));
         let signed = &modes.coefficients[start..];
         modes.tracking_mac.push(mac);
-        for point in tables.at_grid.chunks_exact(nb) {
-            let mut d = [0.0; 3];
-            for (b, cj) in point.iter().zip(signed) {
-                d[0] += cj * b[0];
-                d[1] += cj * b[1];
-                d[2] += cj * b[2];
-            }
-            modes.grid.push(d);
+        // the mode's grid: sum_j c_j (basis j on the grid), in the order of j at every point
+        let start = modes.grid.len();
+        modes
+            .grid
+            .resize(start + tables.grid_intervals + 1, [0.0; 3]);
+        let grid = modes.grid[start..].as_flattened_mut();
+        for (j, &cj) in signed.iter().enumerate() {
+            add_scaled(grid, cj, tables.grid_of(j));
         }
     }
     modes.length_m = tables.length_m;
