@@ -300,25 +300,25 @@ fn adaptive_exponential_steps(
     work: &mut IntegratorWork,
     mut f: impl FnMut(&[f64], &mut [f64]) -> ModelResult<()>,
 ) -> Result<(), StepFailure> {
+    // sized here (allocation-free in later calls), filled at the first estimate
     work.inv_w.resize(s.x.len(), 0.0);
-    for (i, w) in work.inv_w.iter_mut().enumerate() {
-        let scale = work.error_scales.get(i).copied().unwrap_or(0.0);
-        *w = if scale > 0.0 && scale.is_finite() {
-            1.0 / (tolerance * scale)
-        } else {
-            0.0
-        };
-    }
     let fail = |t_last_good_s, error| StepFailure {
         t_last_good_s,
         error,
     };
     let mut t = s.t_s;
     start_exponential(s, first, work, &mut f).map_err(|e| fail(t, e))?;
+    // the weights of the error norm, computed at the first estimate (most steps make none)
+    let mut weighted = false;
     loop {
         let rem = t_b - t;
-        let (x, fx, inv_w, phi) = (&s.x, &work.fx, &work.inv_w, &mut work.phi);
+        let (x, fx, phi) = (&s.x, &work.fx, &mut work.phi);
+        let (inv_w, scales) = (&mut work.inv_w, &work.error_scales);
         choose_level(&ladder, rem, &mut s.etd, |etd| {
+            if !weighted {
+                inverse_weights(inv_w, scales, tolerance);
+                weighted = true;
+            }
             etd.error_estimate(x, fx, inv_w, phi)
         });
         let (n, hs) = ladder.step(s.etd.level.min(ladder.top), rem, &s.etd);
@@ -330,6 +330,19 @@ fn adaptive_exponential_steps(
             return Ok(());
         }
         f(&s.x, &mut work.fx).map_err(|e| fail(t, e))?;
+    }
+}
+
+/// `inv_w[i] = 1 / (tolerance scales[i])`, 0 where the scale is missing, zero or not finite
+/// (the entry is not controlled).
+fn inverse_weights(inv_w: &mut [f64], scales: &[f64], tolerance: f64) {
+    for (i, w) in inv_w.iter_mut().enumerate() {
+        let scale = scales.get(i).copied().unwrap_or(0.0);
+        *w = if scale > 0.0 && scale.is_finite() {
+            1.0 / (tolerance * scale)
+        } else {
+            0.0
+        };
     }
 }
 

@@ -107,9 +107,10 @@ impl OutputSources<'_> {
         o.pitch_inertia = d.mass.iyy_kg_m2_per_m;
         let def = ModalDeformation::new(modes, eta, eta_dot);
         let g = plant.aero.geometry();
-        o.nose_deflection = def.at(0.0).w_m;
+        let nose = def.at(0.0);
+        o.nose_deflection = nose.w_m;
         o.tail_deflection = def.at(g.length_m).w_m;
-        o.nose_slope = def.at(0.0).slope;
+        o.nose_slope = nose.slope;
         o.elevator_slope = def.at(g.elevator.hinge_s_m.min(g.length_m)).slope;
         o.accelerometer_nz = accelerometer_nz(
             d,
