@@ -133,8 +133,8 @@ pub fn explicit_step(
 }
 
 /// Scratch values per node that [`implicit_step`] needs (elimination factor, face conductance,
-/// temperature change).
-pub const IMPLICIT_SCRATCH_PER_NODE: usize = 3;
+/// temperature change, specific enthalpy at the start of the step).
+pub const IMPLICIT_SCRATCH_PER_NODE: usize = 4;
 
 /// The net heat flux into the outer face, linearised about the temperature at the start of the
 /// step: `q(T0 + dT) = q_w_m2 - conductance_w_m2_k * dT`.
@@ -176,7 +176,8 @@ pub fn implicit_step(
         return Ok(0.0);
     }
     let (factor, rest) = scratch.split_at_mut(n);
-    let (g_face, dt) = rest.split_at_mut(n);
+    let (g_face, rest) = rest.split_at_mut(n);
+    let (dt, e_start) = rest.split_at_mut(n);
     // Forward elimination. Row j: -G_w dT_(j-1) + (C_j/h + G_w + G_e) dT_j - G_e dT_(j+1) = d_j
     // with G_w, G_e the conductances of the outer and inner faces (the surface's linearised
     // conductance in place of G_w at the outer node), d_j the explicit flux divergence.
@@ -200,7 +201,12 @@ pub fn implicit_step(
         } else {
             0.0
         };
-        let capacity = cell.mass_kg_m2 * layup.material_of(cell).specific_heat.cp_j_kg_k(t_k[j]);
+        let (cp, e) = layup
+            .material_of(cell)
+            .specific_heat
+            .cp_and_enthalpy(t_k[j]);
+        e_start[j] = e;
+        let capacity = cell.mass_kg_m2 * cp;
         let diag_w = if j == 0 {
             surface.conductance_w_m2_k.max(0.0)
         } else {
@@ -230,7 +236,7 @@ pub fn implicit_step(
         };
         let cell = &cells[j];
         let cp = &layup.material_of(cell).specific_heat;
-        let e_new = cp.enthalpy_j_kg(t_k[j]) + h_s * (flux_in - flux_out) / cell.mass_kg_m2;
+        let e_new = e_start[j] + h_s * (flux_in - flux_out) / cell.mass_kg_m2;
         t_k[j] = cp.temperature_k(e_new);
         flux_in = flux_out;
     }

@@ -46,6 +46,8 @@ pub struct Layup {
     layers: Vec<LayerSpec>,
     cells: Vec<Cell>,
     structure: Range<usize>,
+    /// Mass per unit area of the structure's cells (kg/m^2), summed outermost first.
+    structure_mass_kg_m2: f64,
 }
 
 /// Upper bound on the cells of one layer (keeps a mistyped configuration from allocating wildly).
@@ -103,11 +105,15 @@ impl Layup {
         let inner = layers.len() - 1;
         let start = cells.iter().position(|c| c.layer == inner).unwrap_or(0);
         let structure = start..cells.len();
+        let structure_mass_kg_m2 = cells[structure.clone()]
+            .iter()
+            .fold(0.0, |m, c| m + c.mass_kg_m2);
         Ok(Layup {
             materials,
             layers,
             cells,
             structure,
+            structure_mass_kg_m2,
         })
     }
 
@@ -137,6 +143,12 @@ impl Layup {
     /// Cell indices of the innermost layer: the load-bearing structure.
     pub fn structure(&self) -> Range<usize> {
         self.structure.clone()
+    }
+
+    /// Mass per unit area of the structure (kg/m^2): the cells of [`Layup::structure`] summed
+    /// in order.
+    pub fn structure_mass_kg_m2(&self) -> f64 {
+        self.structure_mass_kg_m2
     }
 
     /// Number of nodes through the wall.

@@ -140,6 +140,25 @@ impl SpecificHeat {
         }
     }
 
+    /// `c_p` (J/(kg K)) and the specific enthalpy (J/kg) at `t` (K) from one look-up of its
+    /// segment: the numbers of [`SpecificHeat::cp_j_kg_k`] and [`SpecificHeat::enthalpy_j_kg`].
+    pub fn cp_and_enthalpy(&self, t: f64) -> (f64, f64) {
+        let cp = &self.cp;
+        let n = cp.t_k.len();
+        match cp.segment(t) {
+            Some(k) => {
+                let (u, slope) = (t - cp.t_k[k], cp.slope(k));
+                let e = self.e_at[k] + cp.value[k] * u + 0.5 * slope * u * u;
+                (cp.value[k] + slope * u, e)
+            }
+            None if t < cp.t_k[0] => (cp.value[0], cp.value[0] * (t - cp.t_k[0])),
+            None => (
+                cp.value[n - 1],
+                self.e_at[n - 1] + cp.value[n - 1] * (t - cp.t_k[n - 1]),
+            ),
+        }
+    }
+
     /// Temperature (K) of specific enthalpy `e` (J/kg): the exact inverse of
     /// [`SpecificHeat::enthalpy_j_kg`] (monotonic since `c_p > 0`).
     pub fn temperature_k(&self, e: f64) -> f64 {
@@ -284,5 +303,21 @@ mod tests {
         let m = Material::homogenised("h", 7000.0, 0.1, k, cp).unwrap();
         let alpha = m.k_w_m_k(500.0) / (m.density_kg_m3 * m.specific_heat.cp_j_kg_k(500.0));
         assert!((alpha / (20.0 / (7000.0 * 500.0)) - 1.0).abs() < 1e-14);
+    }
+
+    /// The one-look-up pair is the two separate functions' numbers to the bit, below, inside
+    /// (every segment, at and between its points) and above the table.
+    #[test]
+    fn cp_and_enthalpy_match_the_separate_functions() {
+        let sh = SpecificHeat::new(cp_table());
+        let mut temps = vec![1.0, 100.0, 1e5];
+        for w in sh.cp.t_k.windows(2) {
+            temps.extend([w[0], 0.3 * w[0] + 0.7 * w[1], w[1]]);
+        }
+        for t in temps {
+            let (cp, e) = sh.cp_and_enthalpy(t);
+            assert_eq!(cp.to_bits(), sh.cp_j_kg_k(t).to_bits(), "cp at {t} K");
+            assert_eq!(e.to_bits(), sh.enthalpy_j_kg(t).to_bits(), "e at {t} K");
+        }
     }
 }

@@ -124,6 +124,12 @@ pub struct ThermalState {
     data: Vec<f64>,
     /// Work space of the implicit scheme (not state: not serialized, not compared).
     scratch: Vec<f64>,
+    /// The structure's mean temperature per station (K), derived from `data` (not serialized,
+    /// not compared): what the outputs read at every step, computed when the data changes
+    /// ([`Thermal::step`], [`Thermal::load_state`]). Valid only with `means_valid` (cleared
+    /// wherever the data may change otherwise).
+    structure_means_k: Vec<f64>,
+    means_valid: bool,
 }
 
 impl PartialEq for ThermalState {
@@ -139,6 +145,7 @@ impl ThermalState {
     }
     /// The numbers to overwrite (FMU state restore; check with [`Thermal::load_state`]).
     pub fn values_mut(&mut self) -> &mut Vec<f64> {
+        self.means_valid = false;
         &mut self.data
     }
 }
@@ -258,10 +265,31 @@ impl Thermal {
         for block in data.chunks_exact_mut(self.block_len()) {
             block[..n].fill(t_initial_k);
         }
-        ThermalState {
+        let mut state = ThermalState {
             data,
             scratch: self.new_scratch(),
+            structure_means_k: Vec::new(),
+            means_valid: false,
+        };
+        self.refresh_means(&mut state);
+        state
+    }
+
+    /// Recomputes the structure's mean temperatures of `state` from its data (no allocation
+    /// once sized).
+    fn refresh_means(&self, state: &mut ThermalState) {
+        state.means_valid = false;
+        let mut means = std::mem::take(&mut state.structure_means_k);
+        means.clear();
+        let mut computed = true;
+        for i in 0..self.station_count() {
+            match self.structure_mean_of(state, i) {
+                Ok(t) => means.push(t),
+                Err(_) => computed = false,
+            }
         }
+        state.structure_means_k = means;
+        state.means_valid = computed;
     }
 
     fn new_scratch(&self) -> Vec<f64> {
@@ -274,6 +302,8 @@ impl Thermal {
         let mut state = ThermalState {
             data: vec![0.0; self.state_len()],
             scratch: self.new_scratch(),
+            structure_means_k: Vec::new(),
+            means_valid: false,
         };
         self.load_state(&mut state, data)?;
         Ok(state)
@@ -305,6 +335,7 @@ impl Thermal {
         state.data.clear();
         state.data.extend_from_slice(data);
         state.scratch.resize(self.new_scratch().len(), 0.0);
+        self.refresh_means(state);
         Ok(())
     }
 
@@ -340,9 +371,25 @@ impl Thermal {
         Ok(self.block(state, i)?[0])
     }
 
-    /// Mass-weighted mean temperature (K) of the structure (innermost) layer at station `i`.
+    /// Mass-weighted mean temperature (K) of the structure (innermost) layer at station `i`
+    /// (kept with the state since its data last changed).
     pub fn structure_mean_temperature_k(&self, state: &ThermalState, i: usize) -> ModelResult<f64> {
-        self.layer_mean_temperature_k(state, i, self.layup().layers().len() - 1)
+        match state.structure_means_k.get(i) {
+            Some(&t) if state.means_valid => Ok(t),
+            _ => self.structure_mean_of(state, i),
+        }
+    }
+
+    /// [`Thermal::layer_mean_temperature_k`] of the structure layer (the same sums), with its
+    /// cells and mass found once in the layup.
+    fn structure_mean_of(&self, state: &ThermalState, i: usize) -> ModelResult<f64> {
+        let temps = self.wall_temperatures_k(state, i)?;
+        let layup = self.layup();
+        let cells = layup.structure();
+        let mt = (layup.cells()[cells.clone()].iter())
+            .zip(&temps[cells])
+            .fold(0.0, |mt, (c, t)| mt + c.mass_kg_m2 * t);
+        Ok(mt / layup.structure_mass_kg_m2())
     }
 
     /// Mass-weighted mean temperature (K) of layer `layer` (0 = outermost) at station `i`.
@@ -454,6 +501,8 @@ impl Thermal {
         let n = self.nodes_per_station();
         let block_len = self.block_len();
         let mut report = StepReport { max_substeps: 0 };
+        // the data changes below (also when a station fails part-way)
+        state.means_valid = false;
         let scratch = &mut state.scratch;
         if scratch.len() < conduction::IMPLICIT_SCRATCH_PER_NODE * n {
             scratch.resize(conduction::IMPLICIT_SCRATCH_PER_NODE * n, 0.0);
@@ -469,6 +518,7 @@ impl Thermal {
             };
             report.max_substeps = report.max_substeps.max(substeps);
         }
+        self.refresh_means(state);
         Ok(report)
     }
 
@@ -492,11 +542,13 @@ impl Thermal {
     /// `Envelope` error if a wall temperature of station `i` left `(0, max_wall_temperature_k]`.
     fn check_range(&self, i: usize, temps: &[f64]) -> ModelResult<()> {
         let t_max = self.params.max_wall_temperature_k;
-        match temps
-            .iter()
-            .enumerate()
-            .find(|(_, t)| !(t.is_finite() && **t > 0.0 && **t <= t_max))
-        {
+        let inside = |t: f64| t.is_finite() & (t > 0.0) & (t <= t_max);
+        // every node checked without an early exit (the common case, which vectorizes), the
+        // first one outside looked for only when there is one
+        if temps.iter().fold(true, |ok, &t| ok & inside(t)) {
+            return Ok(());
+        }
+        match temps.iter().enumerate().find(|(_, t)| !inside(**t)) {
             Some((j, t)) => Err(ModelError::Envelope(format!(
                 "thermal station {i} node {j}: wall temperature {t:.1} K outside (0, {t_max}] K"
             ))),
@@ -618,5 +670,40 @@ mod tests {
         let th = Thermal::from_config(&parse(DEFAULT_VEHICLE_JSON).unwrap()).unwrap();
         let mut st = th.initial_state(300.0);
         assert!(th.step(&mut st, 1.0, &heating).is_err()); // 10 stations, 2 entries
+    }
+
+    /// The structure means kept with the state are the layer mean of the innermost layer to
+    /// the bit: initially, after a step, after a load, and after the data were overwritten in
+    /// place (then computed afresh).
+    #[test]
+    fn kept_structure_means_are_the_layer_means() {
+        let th = Thermal::from_config(&parse(DEFAULT_VEHICLE_JSON).unwrap()).unwrap();
+        let last = th.layup().layers().len() - 1;
+        let check = |st: &ThermalState| {
+            for i in 0..th.station_count() {
+                let kept = th.structure_mean_temperature_k(st, i).unwrap();
+                let fresh = th.layer_mean_temperature_k(st, i, last).unwrap();
+                assert_eq!(kept.to_bits(), fresh.to_bits(), "station {i}");
+            }
+        };
+        let mut st = th.initial_state(300.0);
+        check(&st);
+        let (h, t_aw) = (
+            vec![400.0; th.station_count()],
+            vec![2500.0; th.station_count()],
+        );
+        let heating = RecoveryHeating {
+            h_w_m2_k: &h,
+            t_aw_k: &t_aw,
+        };
+        th.step(&mut st, 5.0, &heating).unwrap();
+        check(&st);
+        let n = th.nodes_per_station();
+        st.values_mut()[n - 1] += 7.0;
+        check(&st);
+        let data = st.as_slice().to_vec();
+        let mut other = th.initial_state(300.0);
+        th.load_state(&mut other, &data).unwrap();
+        check(&other);
     }
 }
