@@ -116,12 +116,34 @@ fn adams_weights(r1: f64, r2: f64) -> ([f64; 3], [f64; 3]) {
     )
 }
 
+/// Which contents L has: a number no other L of this process had, given at every change, so
+/// that the phi cache knows its L unchanged without comparing it (0: unknown, compared). Not
+/// part of the state: every tag equals every other, so states compare by their numbers.
+#[derive(Debug, Clone, Copy, Default)]
+struct LTag(u64);
+
+impl PartialEq for LTag {
+    fn eq(&self, _: &LTag) -> bool {
+        true
+    }
+}
+
+impl LTag {
+    /// A tag no L had before.
+    fn fresh() -> LTag {
+        static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+        LTag(NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed))
+    }
+}
+
 /// The integrator's own dynamic state: the linear part and the previous point (saved with the
 /// FMU state, so a restored run continues bit for bit).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct EtdState {
-    /// L, row-major n x n (empty before the first step).
-    pub l: Vec<f64>,
+    /// L, row-major n x n (empty before the first step); changed only through
+    /// [`EtdState::l_mut`] and the refresh, which give it a new tag.
+    l: Vec<f64>,
+    l_tag: LTag,
     /// The state at which L was computed.
     pub x_ref: Vec<f64>,
     /// L must be recomputed before the next step (the modes were re-solved).
@@ -167,6 +189,17 @@ pub struct PhiCache {
 }
 
 impl EtdState {
+    /// L, row-major n x n (empty before the first step).
+    pub fn l(&self) -> &[f64] {
+        &self.l
+    }
+
+    /// L to overwrite (a restore of the saved state).
+    pub fn l_mut(&mut self) -> &mut Vec<f64> {
+        self.l_tag = LTag::fresh();
+        &mut self.l
+    }
+
     /// Marks L for refresh (the modes changed).
     pub fn invalidate(&mut self) {
         self.stale = true;
@@ -403,6 +436,7 @@ impl EtdState {
                 self.l[i * n + j] = signed.map_or(0.0, |d| (cache.fp[i] - f0) / d);
             }
         }
+        self.l_tag = LTag::fresh();
         self.x_ref.clear();
         self.x_ref.extend_from_slice(x);
         self.stale = false;
@@ -456,7 +490,7 @@ pub fn step(
         acc,
         ..
     } = cache;
-    let [phi1, phi2, phi3] = slots.ensure(h, &st.l, n)?;
+    let [phi1, phi2, phi3] = slots.ensure(h, &st.l, st.l_tag.0, n)?;
     for v in [&mut *a, &mut *fa, &mut *v1, &mut *v2, &mut *v3, &mut *acc] {
         v.resize(n, 0.0);
     }
@@ -566,6 +600,47 @@ mod tests {
         )
         .expect("step");
         out[2]
+    }
+
+    /// The phi cache follows L by its tag: a state whose L was overwritten through `l_mut`
+    /// (as a restore does) steps with its own L even with a cache that holds another L for the
+    /// same step, to the bit of a step with a fresh cache; the tag does not enter equality.
+    #[test]
+    fn analytic_phi_cache_follows_an_overwritten_l() {
+        let (y, g) = (|t: f64| 0.3 + 0.1 * t, |_: f64| 0.1);
+        let ts = [0.5, 0.49, 0.48];
+        let (mut a, x, f) = history_of(-0.7, y, g, &ts);
+        let l = a.l().to_vec();
+        *a.l_mut() = l; // a tag of its own, shared by the clone until it changes L
+        let mut b = a.clone();
+        assert_eq!(a, b);
+        b.l_mut()[8] = -200.0;
+        let mut out = vec![0.0; 3];
+        let mut no_eval = |_: &[f64], _: &mut [f64]| -> ModelResult<()> {
+            panic!("a step with history evaluates nothing")
+        };
+        let mut stepped = |st: &EtdState, cache: &mut PhiCache| {
+            let mut st = st.clone();
+            step(
+                &mut st,
+                cache,
+                Spacing::Any,
+                0.01,
+                &x,
+                &f,
+                &mut out,
+                &mut no_eval,
+            )
+            .expect("step");
+            out[2]
+        };
+        let mut shared = PhiCache::default();
+        let from_a = stepped(&a, &mut shared);
+        let from_b = stepped(&b, &mut shared);
+        let fresh_b = stepped(&b, &mut PhiCache::default());
+        assert_eq!(from_b.to_bits(), fresh_b.to_bits());
+        assert_ne!(from_a.to_bits(), from_b.to_bits());
+        assert_eq!(stepped(&a, &mut shared).to_bits(), from_a.to_bits());
     }
 
     /// The unequally spaced Adams polynomial is exact for a quadratic N, stiff or not: with

@@ -51,7 +51,7 @@ impl DynamicState {
         io.f64s(&mut f.x)?;
         io.f64(&mut f.adaptive_h_s)?;
         let e = &mut f.etd;
-        io.f64s(&mut e.l)?;
+        io.f64s(e.l_mut())?;
         io.f64s(&mut e.x_ref)?;
         let mut stale = e.stale as u64;
         io.u64(&mut stale)?;

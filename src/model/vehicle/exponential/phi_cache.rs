@@ -14,8 +14,9 @@ const PHI_SLOTS: usize = 4;
 /// are computed as the phi functions of (hL)^T, which are their transposes.
 #[derive(Debug, Clone, Default)]
 pub(super) struct PhiSlots {
-    /// The L of the slots.
+    /// The L of the slots, and its tag (0: unknown).
     l: Vec<f64>,
+    l_tag: u64,
     /// The computation's workspace (phi_1..phi_3 of (hL)^T).
     phi: phi::PhiWork,
     /// One entry per step size, the least recently used replaced.
@@ -39,9 +40,10 @@ struct PhiSlot {
 }
 
 impl PhiSlots {
-    /// phi1(hL), phi2(hL), phi3(hL) for the n x n L `l` (row-major), column-major
-    /// ([`phi::phi_functions_into`] of (hL)^T), computed when no slot holds them.
-    pub fn ensure(&mut self, h: f64, l: &[f64], n: usize) -> ModelResult<[&[f64]; 3]> {
+    /// phi1(hL), phi2(hL), phi3(hL) for the n x n L `l` (row-major) tagged `l_tag` (the same
+    /// non-zero tag: the same contents; 0: unknown), column-major ([`phi::phi_functions_into`]
+    /// of (hL)^T), computed when no slot holds them.
+    pub fn ensure(&mut self, h: f64, l: &[f64], l_tag: u64, n: usize) -> ModelResult<[&[f64]; 3]> {
         let nn = n * n;
         if self.slots.len() != PHI_SLOTS || self.slots.iter().any(|s| s.p1.capacity() < nn) {
             // all slots at full size at once (no allocation in later steps)
@@ -55,11 +57,14 @@ impl PhiSlots {
                 })
                 .collect();
         }
-        // bitwise, 225 entries each step
-        if !same_bits(&self.l, l) {
-            self.slots.iter_mut().for_each(|s| s.h = f64::NAN);
-            self.l.clear();
-            self.l.extend_from_slice(l);
+        // the slots' L compared bitwise unless its tag says it is the same
+        if l_tag == 0 || l_tag != self.l_tag {
+            if !same_bits(&self.l, l) {
+                self.slots.iter_mut().for_each(|s| s.h = f64::NAN);
+                self.l.clear();
+                self.l.extend_from_slice(l);
+            }
+            self.l_tag = l_tag;
         }
         self.clock += 1;
         let found = self.slots.iter().position(|s| s.h == h && s.p1.len() == nn);
