@@ -88,7 +88,14 @@ pub(crate) fn congruence(l: &[f64], k: &[f64], n: usize, c: &mut [f64], tmp: &mu
 }
 
 /// Eigenvalues `lambda` (n) and orthonormal eigenvectors (the columns of `v`, n x n,
-/// row-major) of the symmetric `a` (n x n, row-major; destroyed), by cyclic Jacobi rotations.
+/// row-major) of the symmetric `a` (n x n, row-major, symmetric to the bit as [`congruence`]
+/// leaves it; destroyed), by cyclic Jacobi rotations.
+///
+/// A rotation `A <- J^T A J` changes rows and columns p and q. The rows are updated (contiguous
+/// runs), the 2 x 2 block at (p, q) is set as the column-then-row update gives it, and the
+/// columns are copied from the rows: an exactly symmetric A stays exactly symmetric, so these
+/// are the numbers the column update would compute. The eigenvectors are kept as the rows of
+/// `v` (contiguous as well) and transposed at the end.
 pub(crate) fn symmetric_eigen(
     a: &mut [f64],
     n: usize,
@@ -110,6 +117,7 @@ pub(crate) fn symmetric_eigen(
             for i in 0..n {
                 lambda[i] = a[i * n + i];
             }
+            transpose(v, n);
             return Ok(());
         }
         // Numerical Recipes (3rd ed., 11.1) thresholds: the first sweeps rotate only the
@@ -143,29 +151,47 @@ pub(crate) fn symmetric_eigen(
                 };
                 let c = 1.0 / (t * t + 1.0).sqrt();
                 let s = t * c;
-                for k in 0..n {
-                    let (akp, akq) = (a[k * n + p], a[k * n + q]);
-                    a[k * n + p] = c * akp - s * akq;
-                    a[k * n + q] = s * akp + c * akq;
-                }
-                for k in 0..n {
-                    let (apk, aqk) = (a[p * n + k], a[q * n + k]);
-                    a[p * n + k] = c * apk - s * aqk;
-                    a[q * n + k] = s * apk + c * aqk;
-                }
+                // the 2 x 2 block after the column update (A J), then its rows (J^T A J)
+                let aqp = a[q * n + p];
+                let (cpp, cpq) = (c * app - s * apq, s * app + c * apq);
+                let (cqp, cqq) = (c * aqp - s * aqq, s * aqp + c * aqq);
+                rotate_rows(a, n, p, q, c, s);
+                a[p * n + p] = c * cpp - s * cqp;
+                a[q * n + q] = s * cpq + c * cqq;
                 a[p * n + q] = 0.0;
                 a[q * n + p] = 0.0;
+                // (at k = p and k = q the copy restates the block)
                 for k in 0..n {
-                    let (vkp, vkq) = (v[k * n + p], v[k * n + q]);
-                    v[k * n + p] = c * vkp - s * vkq;
-                    v[k * n + q] = s * vkp + c * vkq;
+                    a[k * n + p] = a[p * n + k];
+                    a[k * n + q] = a[q * n + k];
                 }
+                rotate_rows(v, n, p, q, c, s);
             }
         }
     }
     Err(ModelError::NoConvergence(
         "structure: the Jacobi eigen-solution did not converge".into(),
     ))
+}
+
+/// Rows p < q of the row-major `m` (n x n) become `c r_p - s r_q` and `s r_p + c r_q`.
+fn rotate_rows(m: &mut [f64], n: usize, p: usize, q: usize, c: f64, s: f64) {
+    let (head, tail) = m.split_at_mut(q * n);
+    let (rp, rq) = (&mut head[p * n..(p + 1) * n], &mut tail[..n]);
+    for (x, y) in rp.iter_mut().zip(rq.iter_mut()) {
+        let (xp, xq) = (*x, *y);
+        *x = c * xp - s * xq;
+        *y = s * xp + c * xq;
+    }
+}
+
+/// Transposes the row-major n x n `m` in place.
+fn transpose(m: &mut [f64], n: usize) {
+    for i in 0..n {
+        for j in 0..i {
+            m.swap(i * n + j, j * n + i);
+        }
+    }
 }
 
 #[cfg(test)]
