@@ -542,7 +542,8 @@ impl Thermal {
     /// `Envelope` error if a wall temperature of station `i` left `(0, max_wall_temperature_k]`.
     fn check_range(&self, i: usize, temps: &[f64]) -> ModelResult<()> {
         let t_max = self.params.max_wall_temperature_k;
-        let inside = |t: f64| t.is_finite() & (t > 0.0) & (t <= t_max);
+        // finite, > 0 and <= t_max as comparisons only (NaN fails each)
+        let inside = |t: f64| (t > 0.0) & (t <= t_max) & (t < f64::INFINITY);
         // every node checked without an early exit (the common case, which vectorizes), the
         // first one outside looked for only when there is one
         if temps.iter().fold(true, |ok, &t| ok & inside(t)) {

@@ -490,9 +490,7 @@ impl Simulation {
     /// when an input changed at a communication point). Warns once per saturation episode and
     /// keeps this evaluation as the first stage of the next step with the same inputs.
     pub fn update_outputs(&mut self, inputs: &Inputs) -> ModelResult<()> {
-        let mut o = std::mem::take(&mut self.outputs);
-        let r = self.evaluate_outputs(inputs, &mut o);
-        self.outputs = o;
+        let r = self.evaluate_outputs(inputs, None);
         if let Ok(flags) = r {
             warn_once(
                 &mut self.state.warned,
@@ -511,13 +509,18 @@ impl Simulation {
     /// stage): what a directional derivative perturbs.
     pub fn outputs_with(&mut self, inputs: &Inputs) -> ModelResult<(Outputs, u64)> {
         let mut o = self.outputs.clone();
-        let flags = self.evaluate_outputs(inputs, &mut o)?;
+        let flags = self.evaluate_outputs(inputs, Some(&mut o))?;
         Ok((o, flags))
     }
 
-    /// One evaluation of the right-hand side at the current state, written as outputs into `o`
-    /// (all but `trim_residual`); returns the saturation flags.
-    fn evaluate_outputs(&mut self, inputs: &Inputs, o: &mut Outputs) -> ModelResult<u64> {
+    /// One evaluation of the right-hand side at the current state, written as outputs into
+    /// `into` or, without it, into the simulation's own (all but `trim_residual`); returns the
+    /// saturation flags.
+    fn evaluate_outputs(
+        &mut self,
+        inputs: &Inputs,
+        into: Option<&mut Outputs>,
+    ) -> ModelResult<u64> {
         let x = &self.state.fast.x;
         let (detail, applied) =
             rhs!(self, inputs).eval(x, &mut self.ws.dx, &mut self.ws.scratch)?;
@@ -529,6 +532,10 @@ impl Simulation {
             } else {
                 0
             };
+        let o = match into {
+            Some(o) => o,
+            None => &mut self.outputs,
+        };
         OutputSources {
             vehicle: &self.vehicle,
             slow: &self.slow,
