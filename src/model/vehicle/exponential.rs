@@ -445,17 +445,43 @@ impl EtdState {
 }
 
 /// out = sum_k P_k v_k, each P_k column-major n x n: one pass over the columns j, adding
-/// sum_k P_k[:, j] v_k[j] to `out` (contiguous columns: the inner loop vectorizes).
+/// sum_k P_k[:, j] v_k[j] to `out` (contiguous columns: the inner loop vectorizes), two columns
+/// at a time (the sums in the same order, with half the passes over `out`). Not inlined: as a
+/// function of its own, `out` cannot overlap the matrices.
+#[inline(never)]
 fn sum_products<const K: usize>(out: &mut [f64], p: [&[f64]; K], v: [&[f64]; K]) {
     let n = out.len();
     out.fill(0.0);
-    for j in 0..n {
-        let cols: [&[f64]; K] = std::array::from_fn(|k| &p[k][j * n..(j + 1) * n]);
-        let w: [f64; K] = std::array::from_fn(|k| v[k][j]);
+    let column = |k: usize, j: usize| &p[k][j * n..(j + 1) * n];
+    let mut j = 0;
+    while j + 1 < n {
+        let (a, b): ([&[f64]; K], [&[f64]; K]) = (
+            std::array::from_fn(|k| column(k, j)),
+            std::array::from_fn(|k| column(k, j + 1)),
+        );
+        let (wa, wb): ([f64; K], [f64; K]) = (
+            std::array::from_fn(|k| v[k][j]),
+            std::array::from_fn(|k| v[k][j + 1]),
+        );
         for (i, o) in out.iter_mut().enumerate() {
             let mut s = *o;
             for k in 0..K {
-                s += cols[k][i] * w[k];
+                s += a[k][i] * wa[k];
+            }
+            for k in 0..K {
+                s += b[k][i] * wb[k];
+            }
+            *o = s;
+        }
+        j += 2;
+    }
+    if j < n {
+        let a: [&[f64]; K] = std::array::from_fn(|k| column(k, j));
+        let wa: [f64; K] = std::array::from_fn(|k| v[k][j]);
+        for (i, o) in out.iter_mut().enumerate() {
+            let mut s = *o;
+            for k in 0..K {
+                s += a[k][i] * wa[k];
             }
             *o = s;
         }
