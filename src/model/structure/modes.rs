@@ -262,22 +262,57 @@ fn assemble(tables: &BasisTables, w: &mut ModeWork) {
     if nb == 0 {
         return;
     }
-    let values = tables.value_at_nodes.chunks_exact(nb);
-    let curvatures = tables.curvature_at_nodes.chunks_exact(nb);
-    let per_node = values.zip(curvatures).zip(&tables.weights_m);
-    for (((phi, curv), wq), (mq, eq)) in per_node.zip(w.mass_q.iter().zip(&w.ei_q)) {
-        let (wm, wk) = (wq * mq, wq * eq);
-        for i in 0..nb {
-            add_scaled(&mut m[i * nb + i..(i + 1) * nb], wm * phi[i], &phi[i..]);
-        }
-        for i in RIGID_SHAPES.min(nb)..nb {
-            add_scaled(&mut k[i * nb + i..(i + 1) * nb], wk * curv[i], &curv[i..]);
-        }
+    let (values, curvatures) = (&tables.value_at_nodes, &tables.curvature_at_nodes);
+    let nq = tables.weights_m.len().min(w.mass_q.len()).min(w.ei_q.len());
+    let node = |q: usize| {
+        let wq = tables.weights_m[q];
+        let (phi, curv) = (
+            &values[q * nb..(q + 1) * nb],
+            &curvatures[q * nb..(q + 1) * nb],
+        );
+        ((wq * w.mass_q[q], phi), (wq * w.ei_q[q], curv))
+    };
+    let flexible = RIGID_SHAPES.min(nb);
+    let mut q = 0;
+    while q + NODES_PER_PASS <= nq {
+        let nodes: [_; NODES_PER_PASS] = std::array::from_fn(|k| node(q + k));
+        add_outer_upper(m, nodes.map(|n| n.0), 0);
+        add_outer_upper(k, nodes.map(|n| n.1), flexible);
+        q += NODES_PER_PASS;
+    }
+    for q in q..nq {
+        let (mass, stiffness) = node(q);
+        add_outer_upper(m, [mass], 0);
+        add_outer_upper(k, [stiffness], flexible);
     }
     for i in 0..nb {
         for j in 0..i {
             m[i * nb + j] = m[j * nb + i];
             k[i * nb + j] = k[j * nb + i];
+        }
+    }
+}
+
+/// Quadrature nodes whose terms [`assemble`] adds in one pass over the matrices.
+const NODES_PER_PASS: usize = 12;
+
+/// The upper triangle of the row-major n x n `m` (n = the length of each `u`), from row
+/// `first` on, gains `(w u_i) u_j` (j >= i) of each node `(w, u)` in turn: the sums of the
+/// nodes one at a time in the same order, with one pass over the rows for all of them.
+#[inline(never)]
+fn add_outer_upper<const K: usize>(m: &mut [f64], nodes: [(f64, &[f64]); K], first: usize) {
+    let n = nodes.first().map_or(0, |(_, u)| u.len());
+    if nodes.iter().any(|(_, u)| u.len() != n) || m.len() < n * n {
+        return;
+    }
+    for i in first..n {
+        let wi: [f64; K] = std::array::from_fn(|k| nodes[k].0 * nodes[k].1[i]);
+        for (j, mij) in m[i * n + i..(i + 1) * n].iter_mut().enumerate() {
+            let mut s = *mij;
+            for k in 0..K {
+                s += wi[k] * nodes[k].1[i + j];
+            }
+            *mij = s;
         }
     }
 }
