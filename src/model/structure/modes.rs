@@ -317,12 +317,22 @@ fn add_outer_upper<const K: usize>(m: &mut [f64], nodes: [(f64, &[f64]); K], fir
     }
 }
 
-/// `y += a x` entry by entry (over the shorter of the two). Not inlined: as a function of its
-/// own the slices cannot overlap, and the loop vectorizes.
+/// Basis functions whose grids [`build`] adds in one pass over a mode's grid.
+const BASIS_PER_PASS: usize = 12;
+
+/// `y += a_1 x_1 + a_2 x_2 + ...` entry by entry, the terms added one after another (over the
+/// shortest of the slices). Not inlined: as a function of its own the slices cannot overlap,
+/// and the loop vectorizes.
 #[inline(never)]
-fn add_scaled(y: &mut [f64], a: f64, x: &[f64]) {
-    for (y, x) in y.iter_mut().zip(x) {
-        *y += a * x;
+fn add_combination<const K: usize>(y: &mut [f64], terms: [(f64, &[f64]); K]) {
+    let n = terms.iter().fold(y.len(), |n, (_, x)| n.min(x.len()));
+    let x: [&[f64]; K] = std::array::from_fn(|k| &terms[k].1[..n]);
+    for (e, ye) in y[..n].iter_mut().enumerate() {
+        let mut s = *ye;
+        for k in 0..K {
+            s += terms[k].0 * x[k][e];
+        }
+        *ye = s;
     }
 }
 
@@ -415,8 +425,15 @@ fn build(tables: &BasisTables, w: &ModeWork, zeta: f64, modes: &mut Modes) {
             .grid
             .resize(start + tables.grid_intervals + 1, [0.0; 3]);
         let grid = modes.grid[start..].as_flattened_mut();
-        for (j, &cj) in signed.iter().enumerate() {
-            add_scaled(grid, cj, tables.grid_of(j));
+        let mut j = 0;
+        while j + BASIS_PER_PASS <= signed.len() {
+            let terms: [_; BASIS_PER_PASS] =
+                std::array::from_fn(|k| (signed[j + k], tables.grid_of(j + k)));
+            add_combination(grid, terms);
+            j += BASIS_PER_PASS;
+        }
+        for (j, &cj) in signed.iter().enumerate().skip(j) {
+            add_combination(grid, [(cj, tables.grid_of(j))]);
         }
     }
     modes.length_m = tables.length_m;
