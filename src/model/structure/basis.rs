@@ -287,8 +287,9 @@ impl Basis {
     }
 
     /// Value and derivatives of every basis function on the uniform grid s_k = L k /
-    /// `grid_intervals` (k = 0..=grid_intervals) and at each of `stations_m`, both
-    /// point-major (`[k * count() + j]`). Each flexible shape goes through one [`PhaseTable`]
+    /// `grid_intervals` (k = 0..=grid_intervals), basis-major and flat
+    /// (`[(j * (grid_intervals + 1) + k) * 3 + d]`, the layout [`super::modes::BasisTables`]
+    /// keeps), and at each of `stations_m`, point-major (`[k * count() + j]`). Each flexible shape goes through one [`PhaseTable`]
     /// whose points include the grid's and lie close enough that every station is within
     /// [`SERIES_MAX_ARG`] of one, so a value costs a few dozen multiplications instead of
     /// four library calls; the values equal [`FreeFreeShape::eval`] to a few ulp of the
@@ -297,7 +298,7 @@ impl Basis {
         &self,
         grid_intervals: usize,
         stations_m: &[f64],
-    ) -> (Vec<ShapeDerivs>, Vec<ShapeDerivs>) {
+    ) -> (Vec<f64>, Vec<ShapeDerivs>) {
         // Table points at most SERIES_MAX_ARG / b_max apart in x: every x within half that.
         let b_max = self.flexible.last().map_or(0.0, |f| f.beta_l);
         let needed = (0.5 * b_max / SERIES_MAX_ARG).ceil().max(1.0) as usize;
@@ -310,7 +311,7 @@ impl Basis {
         let grid: Vec<f64> = (0..=grid_intervals)
             .map(|k| self.length_m * k as f64 / n)
             .collect();
-        let at_grid = self.tabulate(&grid, |j, k, _| tables[j].at(k * per_grid));
+        let at_grid = self.tabulate_by_basis(&grid, |j, k, _| tables[j].at(k * per_grid));
         let inv_length = 1.0 / self.length_m;
         let at_stations = self.tabulate(stations_m, |j, _, s| {
             tables[j].near(&self.flexible[j], s * inv_length)
@@ -319,7 +320,7 @@ impl Basis {
     }
 
     /// The rigid shapes at `stations_m` and the flexible ones from their ingredients `phase`
-    /// (given the flexible shape's index, the station's index and the station).
+    /// (given the flexible shape's index, the station's index and the station), point-major.
     fn tabulate(
         &self,
         stations_m: &[f64],
@@ -328,12 +329,41 @@ impl Basis {
         // Filled in order (not zeroed first: the tables are a few hundred kB).
         let mut out = Vec::with_capacity(stations_m.len() * self.count());
         for (k, &s) in stations_m.iter().enumerate() {
-            out.push([1.0, 0.0, 0.0]);
-            out.push([2.0 * s / self.length_m - 1.0, 2.0 / self.length_m, 0.0]);
+            out.extend(self.rigid_derivs(s));
             let flexible = self.flexible.iter().enumerate();
             out.extend(flexible.map(|(j, shape)| shape.derivs(phase(j, k, s))));
         }
         out
+    }
+
+    /// [`Basis::tabulate`] basis-major and flat, `[(j * stations + k) * 3 + d]`: built in the
+    /// layout it is kept in, without a second table of the same size (freed at once, it left
+    /// the heap's top to be given back and faulted in again at every instantiation).
+    fn tabulate_by_basis(
+        &self,
+        stations_m: &[f64],
+        phase: impl Fn(usize, usize, f64) -> Phase,
+    ) -> Vec<f64> {
+        let mut out = Vec::with_capacity(3 * stations_m.len() * self.count());
+        for rigid in 0..RIGID_SHAPES {
+            for &s in stations_m {
+                out.extend_from_slice(&self.rigid_derivs(s)[rigid]);
+            }
+        }
+        for (j, shape) in self.flexible.iter().enumerate() {
+            for (k, &s) in stations_m.iter().enumerate() {
+                out.extend_from_slice(&shape.derivs(phase(j, k, s)));
+            }
+        }
+        out
+    }
+
+    /// The rigid shapes (translation 1, rotation 2 s / L - 1) at `s_m`.
+    fn rigid_derivs(&self, s_m: f64) -> [ShapeDerivs; RIGID_SHAPES] {
+        [
+            [1.0, 0.0, 0.0],
+            [2.0 * s_m / self.length_m - 1.0, 2.0 / self.length_m, 0.0],
+        ]
     }
 }
 
@@ -452,7 +482,20 @@ mod tests {
                 .chain([0.0, length])
                 .collect();
             let nb = basis.count();
-            let (grid, at) = basis.eval_grid_and_at(grid_intervals, &stations);
+            let (grid_by_basis, at) = basis.eval_grid_and_at(grid_intervals, &stations);
+            // the grid read back point-major, as the stations are
+            let points = grid_intervals + 1;
+            assert_eq!(grid_by_basis.len(), 3 * nb * points);
+            let grid: Vec<ShapeDerivs> = (0..points * nb)
+                .map(|i| {
+                    let at = ((i % nb) * points + i / nb) * 3;
+                    [
+                        grid_by_basis[at],
+                        grid_by_basis[at + 1],
+                        grid_by_basis[at + 2],
+                    ]
+                })
+                .collect();
             let grid_stations = (0..=grid_intervals).map(grid_at);
             let tables = [(&grid, grid_stations.collect::<Vec<_>>()), (&at, stations)];
             for (got, stations) in tables {

@@ -81,14 +81,14 @@ impl Structure {
         );
         let basis = Basis::new(p.length_m, p.basis_functions);
         let nb = basis.count();
-        let (at_grid, at_nodes) = basis.eval_grid_and_at(p.grid_intervals, &rule.nodes_m);
+        let (grid_by_basis, at_nodes) = basis.eval_grid_and_at(p.grid_intervals, &rule.nodes_m);
         let tables = BasisTables::new(
             nb,
             p.length_m,
             rule.weights_m.clone(),
             &at_nodes,
             p.grid_intervals,
-            &at_grid,
+            grid_by_basis,
         );
         let nodes = &rule.nodes_m;
         let dry_mass_q = nodes.iter().map(|s| p.layout.dry_line_mass(*s)).collect();

@@ -39,23 +39,17 @@ pub(crate) struct BasisTables {
 impl BasisTables {
     /// The tables from the basis at the quadrature nodes (`at_nodes`, node-major
     /// `[q * n_basis + j]`, with the quadrature `weights_m`) and at the `grid_intervals + 1`
-    /// grid points (`at_grid`, point-major `[k * n_basis + j]`); no tabulated stations.
+    /// grid points (`grid_by_basis`, basis-major and flat as kept, [`BasisTables::grid_of`]);
+    /// no tabulated stations.
     pub fn new(
         n_basis: usize,
         length_m: f64,
         weights_m: Vec<f64>,
         at_nodes: &[ShapeDerivs],
         grid_intervals: usize,
-        at_grid: &[ShapeDerivs],
+        grid_by_basis: Vec<f64>,
     ) -> BasisTables {
-        let points = grid_intervals + 1;
-        let mut grid_by_basis = vec![0.0; 3 * n_basis * points];
-        for (k, point) in at_grid.chunks_exact(n_basis.max(1)).enumerate() {
-            for (j, d) in point.iter().enumerate() {
-                let at = (j * points + k) * 3;
-                grid_by_basis[at..at + 3].copy_from_slice(d);
-            }
-        }
+        debug_assert_eq!(grid_by_basis.len(), 3 * n_basis * (grid_intervals + 1));
         BasisTables {
             n_basis,
             length_m,
