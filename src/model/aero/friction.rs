@@ -1,10 +1,8 @@
 //! Skin friction on one panel: the turbulent flat-plate shear of
 //! [`crate::model::boundary_layer`] (Eckert reference temperature, seed 001 eqs. 19-24) averaged
-//! over the panel with the x^(-1/5) law.
+//! over the panel with the x^(-1/5) law: the panel's share of it by its running lengths.
 
-use crate::model::boundary_layer::{inv_fifth_root, WallShearLaw};
-use crate::model::error::ModelResult;
-use crate::model::flow::FlowState;
+use crate::model::boundary_layer::inv_fifth_root;
 
 /// The panel's share of the x^(-1/5) law: the mean of x^(-1/5) from run length `run0_m` to
 /// `run1_m` (m from the surface's leading edge), (x1^(4/5) - x0^(4/5)) / (0.8 (x1 - x0))
@@ -21,18 +19,6 @@ fn four_fifths_power(x: f64) -> f64 {
     } else {
         x.powf(0.8)
     }
-}
-
-/// Mean wall shear (Pa) over a panel with the [`run_factor`] `run_factor` under the edge state
-/// `edge`, wall at `t_wall_k`: tau_w x^(1/5) times the mean of x^(-1/5).
-#[inline(always)]
-pub fn panel_mean_shear_pa(
-    edge: &FlowState,
-    run_factor: f64,
-    t_wall_k: f64,
-    law: &WallShearLaw,
-) -> ModelResult<f64> {
-    Ok(law.times_run_fifth(edge, t_wall_k)? * run_factor)
 }
 
 #[cfg(test)]

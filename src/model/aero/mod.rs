@@ -213,6 +213,9 @@ pub struct AeroOutputs {
     /// The steady states on the upper and lower panel of each station from the last march
     /// (work space).
     marched: Vec<[FlowState; 2]>,
+    /// The friction law of each of their panels, upper and lower (work space,
+    /// [`Aero::panel_shear_x5`]).
+    shear_x5: Vec<f64>,
 }
 
 /// The march over the fuselage stations as it stands before station `next`: the two surfaces'
@@ -681,6 +684,7 @@ impl Aero {
     ) -> ModelResult<()> {
         let first = m.next;
         self.march_states(ctx, exit, m, out)?;
+        self.fuselage_shear(ctx, first, out)?;
         let g = &self.geometry;
         let stations = intervals(&self.breaks).zip(&self.rigid_panels).enumerate();
         for (i, ((s0, s1, sm), (rigid_upper, rigid_lower, part))) in stations.skip(first) {
@@ -697,7 +701,7 @@ impl Aero {
             let turn = SlopeTurn::new(beam.slope);
             // upper surface, from the nose
             let pu = Panel::fuselage(true, i, sm, rigid_upper, &beam, &turn);
-            let fu = self.panel_force(ctx, &pu, &upper_state)?;
+            let fu = self.panel_force_sheared(ctx, &pu, &upper_state, out.shear_x5[2 * i])?;
             sums.add(&fu, (pu.s_m, pu.z_m), ctx.cg);
             if sm < g.forebody_m {
                 means.upper_fore.add(fu.p_total, pu.len_m);
@@ -712,7 +716,7 @@ impl Aero {
                 LowerPart::Aftbody => &mut means.aftbody,
             };
             let pl = Panel::fuselage(false, i, sm, rigid_lower, &beam, &turn);
-            let fl = self.panel_force(ctx, &pl, &lower_state)?;
+            let fl = self.panel_force_sheared(ctx, &pl, &lower_state, out.shear_x5[2 * i + 1])?;
             sums.add(&fl, (pl.s_m, pl.z_m), ctx.cg);
             mean.add(fl.p_total, pl.len_m);
             push_edge(&mut out.edges, &pl, &lower_state, fl.p_total);
@@ -721,6 +725,24 @@ impl Aero {
                 ds_m: ds,
                 fz_n_per_m: (fu.fz() + fl.fz()) / ds,
             });
+        }
+        Ok(())
+    }
+
+    /// The friction law of each fuselage panel from station `first` on (upper, lower) into
+    /// `out.shear_x5`, from the recorded states: in a loop of its own the panels' fifth roots,
+    /// each a chain of dependent multiplications, run side by side.
+    fn fuselage_shear(&self, ctx: &Ctx, first: usize, out: &mut AeroOutputs) -> ModelResult<()> {
+        out.shear_x5.truncate(2 * first);
+        if !self.options.viscous {
+            out.shear_x5.resize(2 * out.marched.len(), 0.0);
+            return Ok(());
+        }
+        let mids = self.mid_stations.iter().zip(&out.marched).enumerate();
+        for (i, (&sm, [upper_state, lower_state])) in mids.skip(first) {
+            let upper = self.panel_shear_x5(ctx, true, Some(i), sm, upper_state)?;
+            let lower = self.panel_shear_x5(ctx, false, Some(i), sm, lower_state)?;
+            out.shear_x5.extend([upper, lower]);
         }
         Ok(())
     }

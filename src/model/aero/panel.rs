@@ -1,7 +1,7 @@
 //! One flat panel on the deformed outline and the steady, unsteady and viscous force on it.
 
 use super::accumulators::PanelForce;
-use super::friction::{panel_mean_shear_pa, run_factor};
+use super::friction::run_factor;
 use super::piston::piston_pressure;
 use super::{Aero, Ctx};
 use crate::model::aero::options::PistonTheory;
@@ -116,6 +116,44 @@ impl Aero {
         p: &Panel,
         st: &FlowState,
     ) -> ModelResult<PanelForce> {
+        let shear_x5 = if self.options.viscous {
+            self.panel_shear_x5(ctx, p.upper, p.index, p.s_m, st)?
+        } else {
+            0.0
+        };
+        self.panel_force_sheared(ctx, p, st, shear_x5)
+    }
+
+    /// The wall shear times the running length to the 1/5 (Pa m^(1/5), [`crate::model::boundary_layer::WallShearLaw`]) on
+    /// the panel of surface `upper` at station `s_m` (fuselage panel `index`, or a control
+    /// surface) under `st`, at the panel's wall temperature.
+    #[inline(always)]
+    pub(super) fn panel_shear_x5(
+        &self,
+        ctx: &Ctx,
+        upper: bool,
+        index: Option<usize>,
+        s_m: f64,
+        st: &FlowState,
+    ) -> ModelResult<f64> {
+        let wall = ctx.inp.wall;
+        let t_w = match index {
+            Some(i) => wall.t_wall_panel_k(upper, i, s_m),
+            None => wall.t_wall_k(upper, s_m),
+        };
+        self.shear.times_run_fifth(st, t_w)
+    }
+
+    /// [`Aero::panel_force`] with the panel's [`Aero::panel_shear_x5`] given (ignored when the
+    /// model is inviscid).
+    #[inline(always)]
+    pub(super) fn panel_force_sheared(
+        &self,
+        ctx: &Ctx,
+        p: &Panel,
+        st: &FlowState,
+        shear_x5: f64,
+    ) -> ModelResult<PanelForce> {
         let inp = ctx.inp;
         let sin_cos = p.sin_cos;
         let (ns, nz) = p.normal(sin_cos);
@@ -138,13 +176,10 @@ impl Aero {
             }
         };
         let unsteady = (-dp_u * p.len_m * ns, -dp_u * p.len_m * nz);
-        // viscous: mean wall shear over the panel, along the surface in the flow direction (aft)
+        // viscous: mean wall shear over the panel (tau x^(1/5) times the panel's mean of
+        // x^(-1/5)), along the surface in the flow direction (aft)
         let viscous = if self.options.viscous {
-            let t_w = match p.index {
-                Some(i) => inp.wall.t_wall_panel_k(p.upper, i, p.s_m),
-                None => inp.wall.t_wall_k(p.upper, p.s_m),
-            };
-            let tau = panel_mean_shear_pa(st, p.run_factor, t_w, &self.shear)?;
+            let tau = shear_x5 * p.run_factor;
             let (sn, cs) = sin_cos;
             (tau * p.len_m * cs, tau * p.len_m * sn)
         } else {
