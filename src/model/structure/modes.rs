@@ -802,6 +802,12 @@ impl BeamDeformation for ModalDeformation<'_> {
         let (table, count) = (&modes.stations_m, modes.count());
         let mut k = 0;
         for &s in stations_m {
+            // The aerodynamics reads the panels' mid-stations, each three entries after the one
+            // before (its Gauss points between) unless the lip or a hinge lies between: that
+            // entry first (a predictable test), the walk otherwise.
+            if table.get(k + 3) == Some(&s) {
+                k += 3;
+            }
             while k < table.len() && table[k] < s {
                 k += 1;
             }
