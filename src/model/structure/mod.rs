@@ -325,6 +325,53 @@ mod tests {
         }
     }
 
+    /// `at_each` gives `at`'s numbers to the bit for any list of stations: the panel
+    /// mid-stations of a table laid out as the aerodynamics lays it (mid-station and its two
+    /// Gauss points per interval, a lip and a hinge among them), a prefix of them, a list out
+    /// of order, stations off the table, repeats and the ends.
+    #[test]
+    fn analytic_at_each_equals_at_for_any_station_list() {
+        let plain = Structure::default_vehicle().expect("config");
+        let mut tabulating = plain.clone();
+        let breaks: Vec<f64> = (0..=12).map(|k| 2.5 * k as f64).collect();
+        let mids: Vec<f64> = breaks.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
+        let mut table = vec![13.1, 21.4];
+        for (m, w) in mids.iter().zip(breaks.windows(2)) {
+            table.push(*m);
+            table.extend(gauss_stations(*m, w[1] - w[0]));
+        }
+        tabulating.tabulate_stations(&table);
+        let t = TemperatureProfile::uniform(293.15);
+        let a = plain.solve_modes(500.0, &t, None).expect("modes");
+        let b = tabulating.solve_modes(500.0, &t, None).expect("modes");
+        let (eta, eta_dot) = ([0.01, -0.02, 0.003], [0.1, 0.2, -0.3]);
+        let da = ModalDeformation::new(&a, &eta, &eta_dot);
+        let db = ModalDeformation::new(&b, &eta, &eta_dot);
+        let lists: [Vec<f64>; 5] = [
+            mids.clone(),
+            mids[..5].to_vec(),
+            mids.iter().rev().copied().collect(),
+            vec![0.0, 1.0, 1.25, 1.25, 13.1, 4.0, 30.0, 21.4, 3.75, 30.48],
+            mids.iter().map(|m| m + 0.1).collect(),
+        ];
+        let mut out = Vec::new();
+        for list in &lists {
+            db.at_each(list, &mut out);
+            assert_eq!(out.len(), list.len());
+            for (p, &s) in out.iter().zip(list) {
+                let want = da.at(s);
+                for (x, y) in [
+                    (p.w_m, want.w_m),
+                    (p.slope, want.slope),
+                    (p.w_dot_m_s, want.w_dot_m_s),
+                    (p.slope_dot, want.slope_dot),
+                ] {
+                    assert_eq!(x.to_bits(), y.to_bits(), "station {s}");
+                }
+            }
+        }
+    }
+
     /// Tracking against a permuted previous solution returns the modes in the previous order,
     /// each matched with MAC = 1 (analytic: the same shapes).
     #[test]
