@@ -202,7 +202,7 @@ const WAVE_RECIPROCALS: [f64; WAVE_SERIES_ORDER] =
 /// `ExpansionLimit` when nu(m1) + turn reaches the vacuum limit.
 ///
 /// From `beta1 = sqrt(M1^2 - 1) >= 1` and turns well inside the vacuum limit, by series in
-/// `z = 1 / beta` ([`wave_series`]): a start from `z1` over the turn, then corrections from the
+/// `z = 1 / beta` (`wave_series`): a start from `z1` over the turn, then corrections from the
 /// start over the residual `nu(beta) - nu(beta1) - turn`, which the identity
 /// `atan a - atan b = atan((a - b) / (1 + a b))` (a, b > 0) gives from the difference
 /// `beta - beta1` without evaluating nu(M1). One correction reaches rounding at the vehicle's
