@@ -80,11 +80,12 @@ pub const SERIES_TOL: f64 = 1e-13;
 /// Newton iterations allowed for the small shock (one or two from the third-order start).
 const SHOCK_MAX_ITER: usize = 5;
 /// Relative Newton step of `w` at which the small shock has converged. The step is Newton's on
-/// `ln G(w) - ln tan(theta)` with `1 - tan(theta)/G` for the logarithm; as `G ~ w` for small
-/// turns, the relative error left after a step `dw` is `(dw/w)^2` to leading order (1e-15 at
-/// this tolerance; the test `analytic_small_shock_equals_cubic` checks 1e-13 against the exact
-/// weak shock). From the third-order start (relative error ~ eps^3) turns up to eps ~ 1e-3 take
-/// one step, larger ones two.
+/// the cubic `F(w) = 4 w^2 (beta^2 - w) - tan^2(theta) (1 + w) D^2` (`G(w)^2 = tan^2(theta)`
+/// multiplied by its positive denominator, `D = (g+1) M1^2 - 2 w`: no square root and one
+/// division a step); near the small roots `F ~ 4 beta^2 (w^2 - w*^2)`, so the relative error
+/// left after a step `dw` is `(dw/w)^2 / 2` to leading order (5e-16 at this tolerance; the test
+/// `analytic_small_shock_equals_cubic` checks 1e-13 against the exact weak shock). From the
+/// third-order start (relative error ~ eps^3) the vehicle's small shocks take one step.
 const SHOCK_STEP_TOL: f64 = 3e-8;
 /// Largest |theta| of the small-turn domain: `SERIES_MAX_EPS / f(M = 3)` (f = M^4/beta^3 grows
 /// with M above M = 2), 0.00978 rad.
@@ -296,15 +297,16 @@ impl SmallTurn {
                     * ib2);
         let mut w = th * (w1 + th * (w2 + th * w3));
         let t = tan_small(th);
+        let t2 = t * t;
+        let d0 = gp1 * u;
         let mut converged = false;
         for _ in 0..SHOCK_MAX_ITER {
-            let den = gp1 * u - 2.0 * w;
+            // F(w) and F'(w) of the cubic (see SHOCK_STEP_TOL)
+            let den = d0 - 2.0 * w;
             let (a, c) = (b2 - w, 1.0 + w);
-            let gw = 2.0 * w * (a / c).sqrt() / den;
-            // G'/G = 1/w - 1/(2 (beta^2 - w)) - 1/(2 (1 + w)) + 2/D, the middle two terms
-            // summed: (beta^2 - w) + (1 + w) = M^2
-            let dlog = 1.0 / w - 0.5 * u / (a * c) + 2.0 / den;
-            let dw = (1.0 - t / gw) / dlog;
+            let f = 4.0 * w * w * a - t2 * c * den * den;
+            let df = 4.0 * w * (2.0 * a - w) - t2 * den * (den - 4.0 * c);
+            let dw = f / df;
             w -= dw;
             if dw.abs() <= SHOCK_STEP_TOL * w {
                 converged = true;
@@ -314,9 +316,10 @@ impl SmallTurn {
         if !(converged && w > 0.0) {
             return None;
         }
+        // p2/p1 = 1 + 2 g w / (g+1); rho2/rho1 = (g+1)(1 + w) / ((g+1) + (g-1) w) (NACA 1135
+        // eqs. 128-130), T2/T1 their quotient, taken with one division
         let p2_p1 = 1.0 + 2.0 * g * w / gp1;
-        let rho2_rho1 = gp1 * (1.0 + w) / (gp1 + (g - 1.0) * w);
-        let t2_t1 = p2_p1 / rho2_rho1;
+        let t2_t1 = p2_p1 * (gp1 + (g - 1.0) * w) / (gp1 * (1.0 + w));
         // Total temperature is conserved: X2 = X1 T1/T2, M2^2 = 2 (X2 - 1) / (g - 1).
         let x2 = self.x_of(b) / t2_t1;
         Some(Turned {
