@@ -280,8 +280,9 @@ impl StageInputs {
 pub struct ForebodyMarch {
     /// Freestream and gamma of the recorded march (None: nothing recorded).
     start: Option<(FlowState, f64)>,
-    /// Surface angle to the freestream (rad) and the state behind each panel.
-    panels: Vec<(f64, FlowState)>,
+    /// Surface angle to the freestream (rad), the state behind each panel and its
+    /// `sqrt(M^2 - 1)` as the march carried it.
+    panels: Vec<(f64, FlowState, f64)>,
     /// The beam at the lower-forebody panels' mid-stations (work space of the march).
     beam: Vec<BeamPoint>,
 }
@@ -492,7 +493,7 @@ impl Aero {
                 let p2_p1 = m.state.p_pa / freestream.p_pa;
                 shock = shock_angle_of_jump(freestream.mach, p2_p1, self.options.gamma);
             }
-            record.panels.push((theta, m.state));
+            record.panels.push((theta, m.state, m.beta()));
             sigma_last = sigma;
         }
         record.start = Some((*freestream, self.options.gamma));
@@ -806,9 +807,8 @@ impl Aero {
                         None
                     };
                     match recorded {
-                        Some((t, state)) if t == theta_lower => {
-                            lower.state = state;
-                            lower.theta_rad = theta_lower;
+                        Some((t, state, beta)) if t == theta_lower => {
+                            lower.resume(state, theta_lower, beta);
                         }
                         _ => {
                             *reuse = false;

@@ -12,6 +12,10 @@ pub struct Marcher {
     pub theta_rad: f64,
     pub gamma: f64,
     pub r_gas: f64,
+    /// `sqrt(M^2 - 1)` of `state` as the last turn gave it ([`turning::Turned::beta2`]): the
+    /// next turn starts from it, so that no square root of the Mach number lies on the chain
+    /// of turns.
+    beta: f64,
 }
 
 impl Marcher {
@@ -27,11 +31,24 @@ impl Marcher {
             theta_rad,
             gamma,
             r_gas,
+            beta: turning::beta_of(state.mach),
         }
     }
 
+    /// `sqrt(M^2 - 1)` of the present state, as the march carries it.
+    pub fn beta(&self) -> f64 {
+        self.beta
+    }
+
+    /// Continues from a recorded point of a march: `state` at `theta_rad`, with its `beta`.
+    pub fn resume(&mut self, state: FlowState, theta_rad: f64, beta: f64) {
+        self.state = state;
+        self.theta_rad = theta_rad;
+        self.beta = beta;
+    }
+
     /// Turns the flow to the surface direction `theta_rad`: a weak oblique shock for a compression,
-    /// a Prandtl-Meyer expansion otherwise ([`turning::turn`]: series for small turns). Both have
+    /// a Prandtl-Meyer expansion otherwise ([`turning::turn_from`]: series for small turns). Both have
     /// the same first and second derivatives at zero turn, so the pressure is smooth across the
     /// change from compression to expansion.
     pub fn turn_to(&mut self, theta_rad: f64) -> ModelResult<()> {
@@ -40,10 +57,11 @@ impl Marcher {
             return Ok(());
         }
         let s = self.state;
-        let turned = turning::turn(s.mach, d, self.gamma)?;
+        let turned = turning::turn_from(s.mach, self.beta, d, self.gamma)?;
         let (p, t, m) = (s.p_pa * turned.p2_p1, s.t_k * turned.t2_t1, turned.m2);
         self.state = FlowState::from_p_t_mach(p, t, m, self.gamma, self.r_gas);
         self.theta_rad = theta_rad;
+        self.beta = turned.beta2;
         Ok(())
     }
 }

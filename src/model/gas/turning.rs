@@ -54,6 +54,9 @@ pub struct Turned {
     pub t2_t1: f64,
     /// Downstream Mach number (-).
     pub m2: f64,
+    /// `sqrt(M2^2 - 1)` (-), NaN downstream of a shock that leaves the flow subsonic: what a
+    /// following turn needs first, without a square root of `m2` on the march's chain.
+    pub beta2: f64,
 }
 
 /// Highest order of the expansion series (the order used up to `SERIES_MAX_EPS`).
@@ -124,14 +127,21 @@ pub fn series_order(eps: f64) -> usize {
 /// module doc, larger ones the exact solvers, whose errors they pass on (`DetachedShock`,
 /// `ExpansionLimit`, `InvalidInput`).
 pub fn turn(m1: f64, turn_rad: f64, gamma: f64) -> ModelResult<Turned> {
+    turn_from(m1, beta_of(m1), turn_rad, gamma)
+}
+
+/// [`turn`] with `beta1 = sqrt(M1^2 - 1)` given (a march carries it from the turn before, as
+/// [`Turned::beta2`]).
+pub fn turn_from(m1: f64, beta1: f64, turn_rad: f64, gamma: f64) -> ModelResult<Turned> {
     if turn_rad == 0.0 && m1.is_finite() && m1 >= 1.0 {
         return Ok(Turned {
             p2_p1: 1.0,
             t2_t1: 1.0,
             m2: m1,
+            beta2: beta1,
         });
     }
-    if let Some(small) = SmallTurn::new(m1, turn_rad, gamma) {
+    if let Some(small) = SmallTurn::new(m1, beta1, turn_rad, gamma) {
         let done = if turn_rad > 0.0 {
             small.shock()
         } else {
@@ -144,6 +154,11 @@ pub fn turn(m1: f64, turn_rad: f64, gamma: f64) -> ModelResult<Turned> {
     exact(m1, turn_rad, gamma)
 }
 
+/// `sqrt(M^2 - 1)`, NaN below Mach 1.
+pub fn beta_of(mach: f64) -> f64 {
+    (mach * mach - 1.0).sqrt()
+}
+
 /// The exact solvers: [`oblique_shock::weak`] or [`expand`] with the isentropic ratios.
 pub fn exact(m1: f64, turn_rad: f64, gamma: f64) -> ModelResult<Turned> {
     if turn_rad > 0.0 {
@@ -152,6 +167,7 @@ pub fn exact(m1: f64, turn_rad: f64, gamma: f64) -> ModelResult<Turned> {
             p2_p1: s.p2_p1,
             t2_t1: s.t2_t1,
             m2: s.m2,
+            beta2: beta_of(s.m2),
         })
     } else {
         let m2 = expand(m1, -turn_rad, gamma)?;
@@ -159,6 +175,7 @@ pub fn exact(m1: f64, turn_rad: f64, gamma: f64) -> ModelResult<Turned> {
             p2_p1: pressure_ratio_between(m1, m2, gamma),
             t2_t1: temperature_ratio_between(m1, m2, gamma),
             m2,
+            beta2: beta_of(m2),
         })
     }
 }
@@ -176,13 +193,14 @@ struct SmallTurn {
 }
 
 impl SmallTurn {
-    /// `None` unless `m1`, `theta`, `gamma` lie in the small-turn domain (NaN is outside).
-    fn new(m1: f64, theta: f64, gamma: f64) -> Option<SmallTurn> {
+    /// `None` unless `m1`, `theta`, `gamma` lie in the small-turn domain (NaN is outside);
+    /// `beta1 = sqrt(M1^2 - 1)`.
+    fn new(m1: f64, beta1: f64, theta: f64, gamma: f64) -> Option<SmallTurn> {
         if !(m1 >= SERIES_MIN_MACH && gamma >= SERIES_GAMMA.0 && gamma <= SERIES_GAMMA.1) {
             return None;
         }
-        let u = m1 * m1;
-        let beta = (u - 1.0).sqrt();
+        let beta = beta1;
+        let u = 1.0 + beta * beta;
         let eps = theta.abs() * u * u / (beta * beta * beta);
         (eps <= SERIES_MAX_EPS).then_some(SmallTurn {
             theta,
@@ -274,6 +292,7 @@ impl SmallTurn {
             p2_p1: horner(&p),
             t2_t1: self.x_of(self.beta) / self.x_of(beta2),
             m2: (1.0 + beta2 * beta2).sqrt(),
+            beta2,
         }
     }
 
@@ -322,10 +341,12 @@ impl SmallTurn {
         let t2_t1 = p2_p1 * (gp1 + (g - 1.0) * w) / (gp1 * (1.0 + w));
         // Total temperature is conserved: X2 = X1 T1/T2, M2^2 = 2 (X2 - 1) / (g - 1).
         let x2 = self.x_of(b) / t2_t1;
+        let u2 = 2.0 * (x2 - 1.0) / (g - 1.0);
         Some(Turned {
             p2_p1,
             t2_t1,
-            m2: (2.0 * (x2 - 1.0) / (g - 1.0)).sqrt(),
+            m2: u2.sqrt(),
+            beta2: (u2 - 1.0).sqrt(),
         })
     }
 }
@@ -462,7 +483,13 @@ mod tests {
         let b3 = (SERIES_MIN_MACH * SERIES_MIN_MACH - 1.0_f64).sqrt();
         let largest = SERIES_MAX_EPS / f_of(b3);
         assert!(largest <= SMALL_TURN_MAX_RAD && largest > 0.999 * SMALL_TURN_MAX_RAD);
-        assert!(SmallTurn::new(SERIES_MIN_MACH, 1.001 * largest, 1.4).is_none());
+        assert!(SmallTurn::new(
+            SERIES_MIN_MACH,
+            beta_of(SERIES_MIN_MACH),
+            1.001 * largest,
+            1.4
+        )
+        .is_none());
         for m in machs(500).filter(|&m| m >= SERIES_MIN_MACH) {
             let b = (m * m - 1.0_f64).sqrt();
             assert!(SERIES_MAX_EPS / f_of(b) <= SMALL_TURN_MAX_RAD, "M {m}");
@@ -512,7 +539,10 @@ mod tests {
                 // (the threshold itself, less rounding, so that it falls inside)
                 for &eps in &[1e-4, 1e-3, 0.01, SERIES_MAX_EPS * (1.0 - 1e-12)] {
                     let theta = eps / f_of(b);
-                    let s = SmallTurn::new(m, theta, g).unwrap().shock().unwrap();
+                    let s = SmallTurn::new(m, beta_of(m), theta, g)
+                        .unwrap()
+                        .shock()
+                        .unwrap();
                     let e = exact(m, theta, g).unwrap();
                     // p2/p1 - 1 is the physical increment: compare it, not p2/p1.
                     let rel = |a: f64, b: f64| (a / b - 1.0).abs();
@@ -534,6 +564,22 @@ mod tests {
                     assert!((inside.p2_p1 / outside.p2_p1 - 1.0).abs() < 2e-13, "M {m}");
                     assert!((inside.m2 / outside.m2 - 1.0).abs() < 2e-13, "M {m}");
                 }
+            }
+        }
+    }
+
+    /// `beta2` is `sqrt(M2^2 - 1)` of the turned stream to rounding, for small and large turns
+    /// both ways (analytic: the definition), so a march may carry it instead of taking the
+    /// root of M2 again.
+    #[test]
+    fn analytic_beta2_is_that_of_m2() {
+        // a few ulps: beta2 and m2 come from the same u2 or beta2 by one root or square each
+        const ROUND_OFF: f64 = 8.0 * f64::EPSILON;
+        for m in [3.0, 4.5, 8.0, 15.0] {
+            for d in [-0.3, -0.05, -3e-3, -1e-5, 1e-5, 3e-3, 0.05, 0.2] {
+                let t = turn(m, d, 1.4).unwrap();
+                let want = beta_of(t.m2);
+                assert!((t.beta2 / want - 1.0).abs() < ROUND_OFF, "M {m} turn {d}");
             }
         }
     }
