@@ -282,7 +282,19 @@ impl Structure {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::deformation::BeamDeformation;
+    use crate::model::deformation::{BeamDeformation, BeamPoint};
+
+    /// The two beam points at station `s_m` are equal to the bit.
+    fn assert_same_bits(a: &BeamPoint, b: &BeamPoint, s_m: f64) {
+        for (x, y) in [
+            (a.w_m, b.w_m),
+            (a.slope, b.slope),
+            (a.w_dot_m_s, b.w_dot_m_s),
+            (a.slope_dot, b.slope_dot),
+        ] {
+            assert_eq!(x.to_bits(), y.to_bits(), "station {s_m}");
+        }
+    }
 
     /// The station table is a cache: at tabulated stations, in any order of look-up, and
     /// off them, the deflection and the generalized forces are the interpolation's to the bit
@@ -304,15 +316,7 @@ mod tests {
             let da = ModalDeformation::new(&a, &eta, &eta_dot);
             let db = ModalDeformation::new(&b, &eta, &eta_dot);
             for s in [17.5, 3.0, 26.0, 26.0, 4.0, 0.0, 30.0, 10.25, 12.0] {
-                let (pa, pb) = (da.at(s), db.at(s));
-                for (x, y) in [
-                    (pa.w_m, pb.w_m),
-                    (pa.slope, pb.slope),
-                    (pa.w_dot_m_s, pb.w_dot_m_s),
-                    (pa.slope_dot, pb.slope_dot),
-                ] {
-                    assert_eq!(x.to_bits(), y.to_bits(), "station {s}");
-                }
+                assert_same_bits(&da.at(s), &db.at(s), s);
             }
             let panels = [(10.25, 1.5, 300.0), (26.0, 2.0, -40.0)];
             let points = [(17.5, 1e3), (12.0, -5e2)];
@@ -359,15 +363,7 @@ mod tests {
             db.at_each(list, &mut out);
             assert_eq!(out.len(), list.len());
             for (p, &s) in out.iter().zip(list) {
-                let want = da.at(s);
-                for (x, y) in [
-                    (p.w_m, want.w_m),
-                    (p.slope, want.slope),
-                    (p.w_dot_m_s, want.w_dot_m_s),
-                    (p.slope_dot, want.slope_dot),
-                ] {
-                    assert_eq!(x.to_bits(), y.to_bits(), "station {s}");
-                }
+                assert_same_bits(p, &da.at(s), s);
             }
         }
     }
