@@ -106,8 +106,7 @@ pub fn reference_temperature(t_e_k: f64, m_e: f64, t_wall_k: f64) -> f64 {
 }
 
 /// Eckert reference state of the edge `edge` over a wall at `t_wall_k`: (T* (K), rho* (kg/m^3),
-/// mu* (Pa s), |u_e| (m/s)), the inputs checked (one test on the happy path, the message built
-/// only for bad input).
+/// mu* (Pa s), |u_e| (m/s)), the inputs checked ([`check_inputs`]).
 #[inline]
 fn reference_state(
     edge: &FlowState,
@@ -115,6 +114,23 @@ fn reference_state(
     t_wall_k: f64,
     props: &BoundaryLayerProps,
 ) -> ModelResult<(f64, f64, f64, f64)> {
+    check_inputs(edge, run_length_m, t_wall_k)?;
+    let t_ref =
+        checked_reference_temperature(reference_temperature(edge.t_k, edge.mach, t_wall_k))?;
+    let rho_ref = edge.p_pa / (props.r_gas * t_ref);
+    Ok((
+        t_ref,
+        rho_ref,
+        viscosity_sutherland_seed(t_ref),
+        edge.v_m_s.abs(),
+    ))
+}
+
+/// The inputs of the boundary-layer laws checked: a finite edge state, running length and wall
+/// temperature, and positive edge p and T, wall T and running length (one test on the happy
+/// path, the message built only for bad input).
+#[inline(always)]
+fn check_inputs(edge: &FlowState, run_length_m: f64, t_wall_k: f64) -> ModelResult<()> {
     // 0 v is 0 for finite v and NaN otherwise, so the sum is 0 exactly when all are finite
     let finite = [
         edge.p_pa,
@@ -128,25 +144,25 @@ fn reference_state(
     .fold(0.0, |acc, &v| acc + 0.0 * v)
         == 0.0;
     let positive = (edge.p_pa > 0.0) & (edge.t_k > 0.0) & (t_wall_k > 0.0) & (run_length_m > 0.0);
-    if !(finite & positive) {
-        return Err(reference_state_error(edge, run_length_m, t_wall_k));
+    if finite & positive {
+        Ok(())
+    } else {
+        Err(reference_state_error(edge, run_length_m, t_wall_k))
     }
-    let t_ref = reference_temperature(edge.t_k, edge.mach, t_wall_k);
+}
+
+/// The Eckert reference temperature `t_ref` (K), refused when it is not positive.
+#[inline(always)]
+fn checked_reference_temperature(t_ref: f64) -> ModelResult<f64> {
     if t_ref <= 0.0 {
         return Err(ModelError::InvalidInput(format!(
             "Eckert reference temperature is not positive ({t_ref} K)"
         )));
     }
-    let rho_ref = edge.p_pa / (props.r_gas * t_ref);
-    Ok((
-        t_ref,
-        rho_ref,
-        viscosity_sutherland_seed(t_ref),
-        edge.v_m_s.abs(),
-    ))
+    Ok(t_ref)
 }
 
-/// Why [`reference_state`] rejected its inputs: the first non-finite one by name, else the
+/// Why [`check_inputs`] rejected its inputs: the first non-finite one by name, else the
 /// non-positive ones.
 #[cold]
 fn reference_state_error(edge: &FlowState, run_length_m: f64, t_wall_k: f64) -> ModelError {
@@ -235,25 +251,15 @@ impl WallShearLaw {
     }
 
     /// `tau_w x^(1/5)` (Pa m^(1/5)) under the edge state `edge` over a wall at `t_wall_k`; the
-    /// inputs checked as [`turbulent_flat_plate`] checks them.
+    /// inputs checked as [`turbulent_flat_plate`] checks them ([`check_inputs`], with a unit
+    /// running length).
     #[inline(always)]
     pub fn times_run_fifth(&self, edge: &FlowState, t_wall_k: f64) -> ModelResult<f64> {
-        let finite = [edge.p_pa, edge.t_k, edge.mach, edge.v_m_s, t_wall_k]
-            .iter()
-            .fold(0.0, |acc, &v| acc + 0.0 * v)
-            == 0.0;
-        let positive = (edge.p_pa > 0.0) & (edge.t_k > 0.0) & (t_wall_k > 0.0);
-        if !(finite & positive) {
-            return Err(reference_state_error(edge, 1.0, t_wall_k));
-        }
-        let t_ref = edge.t_k
-            * (1.0 + ECKERT_MACH_COEFF * edge.mach * edge.mach - ECKERT_WALL_COEFF)
-            + ECKERT_WALL_COEFF * t_wall_k;
-        if t_ref <= 0.0 {
-            return Err(ModelError::InvalidInput(format!(
-                "Eckert reference temperature is not positive ({t_ref} K)"
-            )));
-        }
+        check_inputs(edge, 1.0, t_wall_k)?;
+        let t_ref = checked_reference_temperature(
+            edge.t_k * (1.0 + ECKERT_MACH_COEFF * edge.mach * edge.mach - ECKERT_WALL_COEFF)
+                + ECKERT_WALL_COEFF * t_wall_k,
+        )?;
         let u = edge.v_m_s.abs();
         let pu = edge.p_pa * u;
         // u = 0: no friction (the limit of tau_w as Re* -> 0)
