@@ -60,7 +60,7 @@ use control_surface::FaceMeans;
 pub use control_surface::{ElevatorRegime, Stream};
 pub use geometry::{Geometry, GeometryConfig, LowerPart, Plate};
 pub use options::{AeroOptions, ControlSurfaceInflow, NacelleInflow, PistonTheory, PistonVelocity};
-use panel::{beam_at, beam_at_each, Panel, RigidPanel, SlopeTurn};
+use panel::{beam_at, beam_at_each, surface_theta, Panel, RigidPanel, SlopeTurn};
 pub use piston::{body_velocity, piston_pressure, RigidMotion};
 use waves::{plume, Marcher};
 
@@ -487,7 +487,7 @@ impl Aero {
         for i in 0..stations.len() {
             let beam = record.beam[i];
             let sigma = g.tau_lower_rad + beam.slope;
-            let theta = sigma + alpha_rad;
+            let theta = surface_theta(false, sigma, alpha_rad);
             m.turn_to(theta)?;
             if i == 0 && theta > 0.0 {
                 let p2_p1 = m.state.p_pa / freestream.p_pa;
@@ -784,9 +784,9 @@ impl Aero {
                 ..
             } = m;
             let slope = out.beam[i].slope;
-            // the panels' directions to the freestream (Panel::theta)
-            let theta_upper = -((rigid_upper.rigid.1 + slope) + alpha);
-            let theta_lower = (rigid_lower.rigid.1 + slope) + alpha;
+            // the panels' directions to the freestream (as Panel::theta of their panels)
+            let theta_upper = surface_theta(true, rigid_upper.rigid.1 + slope, alpha);
+            let theta_lower = surface_theta(false, rigid_lower.rigid.1 + slope, alpha);
             // upper surface, from the nose
             upper.turn_to(theta_upper)?;
             // lower surface

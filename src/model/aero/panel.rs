@@ -99,11 +99,17 @@ impl Panel {
 
     /// Flow turning angle of the panel to the freestream (positive = compression).
     pub fn theta(&self, alpha: f64) -> f64 {
-        if self.upper {
-            -(self.sigma + alpha)
-        } else {
-            self.sigma + alpha
-        }
+        surface_theta(self.upper, self.sigma, alpha)
+    }
+}
+
+/// Flow turning angle (rad, positive = compression) to the freestream of a surface on the
+/// `upper` or lower side inclined by `sigma` (rad, down going aft) at angle of attack `alpha`.
+pub(super) fn surface_theta(upper: bool, sigma: f64, alpha: f64) -> f64 {
+    if upper {
+        -(sigma + alpha)
+    } else {
+        sigma + alpha
     }
 }
 
@@ -124,9 +130,10 @@ impl Aero {
         self.panel_force_sheared(ctx, p, st, shear_x5)
     }
 
-    /// The wall shear times the running length to the 1/5 (Pa m^(1/5), [`crate::model::boundary_layer::WallShearLaw`]) on
-    /// the panel of surface `upper` at station `s_m` (fuselage panel `index`, or a control
-    /// surface) under `st`, at the panel's wall temperature.
+    /// The wall shear times the running length to the 1/5 (Pa m^(1/5),
+    /// [`crate::model::boundary_layer::WallShearLaw`]) on the panel of surface `upper` at
+    /// station `s_m` (fuselage panel `index`, or a control surface) under `st`, at the panel's
+    /// wall temperature.
     #[inline(always)]
     pub(super) fn panel_shear_x5(
         &self,

@@ -47,10 +47,10 @@ impl Marcher {
         self.beta = beta;
     }
 
-    /// Turns the flow to the surface direction `theta_rad`: a weak oblique shock for a compression,
-    /// a Prandtl-Meyer expansion otherwise ([`turning::turn_from`]: series for small turns). Both have
-    /// the same first and second derivatives at zero turn, so the pressure is smooth across the
-    /// change from compression to expansion.
+    /// Turns the flow to the surface direction `theta_rad`: a weak oblique shock for a
+    /// compression, a Prandtl-Meyer expansion otherwise ([`turning::turn_from`]: series for
+    /// small turns). Both have the same first and second derivatives at zero turn, so the
+    /// pressure is smooth across the change from compression to expansion.
     pub fn turn_to(&mut self, theta_rad: f64) -> ModelResult<()> {
         let d = theta_rad - self.theta_rad;
         if d == 0.0 {
