@@ -261,19 +261,21 @@ pub(super) fn beam_at_each(
     out: &mut Vec<BeamPoint>,
 ) -> ModelResult<()> {
     d.at_each(stations_m, out);
-    // v * 0 is 0 for finite v and NaN otherwise: one test over all points in the usual case
-    let sum = out.iter().fold(0.0, |acc, b| {
-        acc + (b.w_m * 0.0 + b.slope * 0.0 + b.w_dot_m_s * 0.0 + b.slope_dot * 0.0)
-    });
-    if sum == 0.0 {
+    // one test over all points in the usual case
+    if out.iter().fold(0.0, |acc, b| acc + finite_probe(b)) == 0.0 {
         return Ok(());
     }
     out.iter().try_for_each(check_beam)
 }
 
+/// 0 when every value of `b` is finite, NaN otherwise (v * 0 is 0 for finite v, NaN for the
+/// rest): one test for the usual case.
+fn finite_probe(b: &BeamPoint) -> f64 {
+    b.w_m * 0.0 + b.slope * 0.0 + b.w_dot_m_s * 0.0 + b.slope_dot * 0.0
+}
+
 fn check_beam(b: &BeamPoint) -> ModelResult<()> {
-    // v * 0 is 0 for finite v and NaN otherwise: one test for the usual case.
-    if b.w_m * 0.0 + b.slope * 0.0 + b.w_dot_m_s * 0.0 + b.slope_dot * 0.0 == 0.0 {
+    if finite_probe(b) == 0.0 {
         return Ok(());
     }
     for (v, what) in [
