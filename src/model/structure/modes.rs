@@ -300,14 +300,10 @@ fn add_outer_upper<const K: usize>(m: &mut [f64], nodes: [(f64, &[f64]); K], fir
         return;
     }
     for i in first..n {
-        let wi: [f64; K] = std::array::from_fn(|k| nodes[k].0 * nodes[k].1[i]);
-        for (j, mij) in m[i * n + i..(i + 1) * n].iter_mut().enumerate() {
-            let mut s = *mij;
-            for k in 0..K {
-                s += wi[k] * nodes[k].1[i + j];
-            }
-            *mij = s;
-        }
+        // row i from its diagonal on gains sum_k (w_k u_k,i) u_k,j
+        let terms: [(f64, &[f64]); K] =
+            std::array::from_fn(|k| (nodes[k].0 * nodes[k].1[i], &nodes[k].1[i..]));
+        combine_into(&mut m[i * n + i..(i + 1) * n], terms);
     }
 }
 
@@ -319,6 +315,12 @@ const BASIS_PER_PASS: usize = 12;
 /// and the loop vectorizes.
 #[inline(never)]
 fn add_combination<const K: usize>(y: &mut [f64], terms: [(f64, &[f64]); K]) {
+    combine_into(y, terms);
+}
+
+/// The loop of [`add_combination`], inlined into callers that are themselves out of line.
+#[inline(always)]
+fn combine_into<const K: usize>(y: &mut [f64], terms: [(f64, &[f64]); K]) {
     let n = terms.iter().fold(y.len(), |n, (_, x)| n.min(x.len()));
     let x: [&[f64]; K] = std::array::from_fn(|k| &terms[k].1[..n]);
     for (e, ye) in y[..n].iter_mut().enumerate() {
