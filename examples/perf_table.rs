@@ -60,13 +60,7 @@ enum Input {
 impl Input {
     /// (elevator (rad), equivalence-ratio increment) at time `t` (s).
     fn at(self, t: f64) -> (f64, f64) {
-        let doublet = if (2.0..3.0).contains(&(t + 1e-9)) {
-            1f64.to_radians()
-        } else if (3.0..4.0).contains(&(t + 1e-9)) {
-            -1f64.to_radians()
-        } else {
-            0.0
-        };
+        let doublet = fmu::doublet_elevator_rad(t);
         let sine = |amplitude: f64, hz: f64| amplitude * (std::f64::consts::TAU * hz * t).sin();
         match self {
             Input::Doublet => (doublet, 0.0),

@@ -146,13 +146,7 @@ fn do_step_allocates_nothing_after_initialization() {
     let n = allocations_in(|| {
         for k in 1..=STEPS {
             let t = k as f64 * H;
-            let doublet = if (2.0..3.0).contains(&t) {
-                1f64.to_radians()
-            } else if (3.0..4.0).contains(&t) {
-                -1f64.to_radians()
-            } else {
-                0.0
-            };
+            let doublet = fmu::doublet_elevator_rad(t);
             // A small input that changes every step, as an external controller's does.
             let u = doublet + 1e-4 * (0.3 * k as f64).sin();
             status.push(f.set_real(&[elevator], &[u]));
@@ -184,13 +178,7 @@ fn error_controlled_steps_allocate_nothing() {
     let n = allocations_in(|| {
         for k in 1..200 {
             let t = k as f64 * LONG_H;
-            let u = if (2.0..3.0).contains(&(t + 1e-9)) {
-                1f64.to_radians()
-            } else if (3.0..4.0).contains(&(t + 1e-9)) {
-                -1f64.to_radians()
-            } else {
-                0.0
-            };
+            let u = fmu::doublet_elevator_rad(t);
             status.push(f.set_real(&[elevator], &[u]));
             status.push(f.step(LONG_H));
         }

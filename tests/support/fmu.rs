@@ -37,6 +37,19 @@ fn attribute(tag: &str, key: &str) -> Option<String> {
     tag.get(i..i + j).map(str::to_string)
 }
 
+/// The default experiment's elevator doublet at time `t_s` (s): +1 deg from 2 to 3 s, -1 deg from
+/// 3 to 4 s, 0 otherwise (rad; the edges taken 1e-9 s early, so that communication points
+/// computed as k h, which may fall just below 3.0, land on the step they name).
+pub fn doublet_elevator_rad(t_s: f64) -> f64 {
+    if (2.0..3.0).contains(&(t_s + 1e-9)) {
+        1f64.to_radians()
+    } else if (3.0..4.0).contains(&(t_s + 1e-9)) {
+        -1f64.to_radians()
+    } else {
+        0.0
+    }
+}
+
 /// Every variable of the XML, in document order.
 pub fn variables() -> Vec<Var> {
     let mut out = Vec::new();
