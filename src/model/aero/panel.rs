@@ -222,14 +222,23 @@ impl SlopeTurn {
         // NaN takes the direct form (and stays NaN).
         let series = (delta.abs() <= SMALL_TURN_SERIES_MAX).then(|| {
             let d2 = delta * delta;
-            // sin d = d (1 - d^2/(2 3) (1 - d^2/(4 5) (1 - d^2/(6 7) (1 - d^2/(8 9)))))
+            // sin d = d (1 - d^2/(2 3) (1 - d^2/(4 5) (1 - d^2/(6 7) (1 - d^2/(8 9))))), the
+            // divisions by constants as multiplications by their reciprocals (no divisions)
             let sd = delta
-                * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0 * (1.0 - d2 / 72.0))));
+                * (1.0
+                    - d2 * (1.0 / 6.0)
+                        * (1.0
+                            - d2 * (1.0 / 20.0)
+                                * (1.0 - d2 * (1.0 / 42.0) * (1.0 - d2 * (1.0 / 72.0)))));
             // cos d = 1 - d^2/2 (1 - d^2/(3 4) (1 - d^2/(5 6) (1 - d^2/(7 8) (1 - d^2/(9 10)))))
             let cd = 1.0
                 - 0.5
                     * d2
-                    * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0 * (1.0 - d2 / 90.0))));
+                    * (1.0
+                        - d2 * (1.0 / 12.0)
+                            * (1.0
+                                - d2 * (1.0 / 30.0)
+                                    * (1.0 - d2 * (1.0 / 56.0) * (1.0 - d2 * (1.0 / 90.0)))));
             (sd, cd)
         });
         SlopeTurn { delta, series }

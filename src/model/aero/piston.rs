@@ -13,7 +13,10 @@ pub fn piston_pressure(order: PistonTheory, st: &FlowState, v_n: f64, gamma: f64
         PistonTheory::ThirdOrder => {
             let nu = v_n / st.a_m_s;
             let k = gamma + 1.0;
-            st.rho_kg_m3 * st.a_m_s * st.a_m_s * (nu + 0.25 * k * nu * nu + k / 12.0 * nu * nu * nu)
+            st.rho_kg_m3
+                * st.a_m_s
+                * st.a_m_s
+                * (nu + 0.25 * k * nu * nu + k * (1.0 / 12.0) * nu * nu * nu)
         }
     }
 }

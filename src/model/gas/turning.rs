@@ -308,7 +308,7 @@ impl SmallTurn {
         let ib2 = ib * ib;
         let w1 = 0.5 * u * gp1 * ib;
         let w2 = 0.125 * u * gp1 * (gp1 + (2.0 * (g - 1.0) + gp1 * ib2) * ib2);
-        let w3 = u * gp1 * ib / 192.0
+        let w3 = u * gp1 * ib * (1.0 / 192.0)
             * (3.0 * gp1 * gp1 * b2
                 + (24.0 * g * g - 24.0 * g - 16.0)
                 + ((54.0 * g * g - 36.0 * g + 6.0)
@@ -336,12 +336,15 @@ impl SmallTurn {
             return None;
         }
         // p2/p1 = 1 + 2 g w / (g+1); rho2/rho1 = (g+1)(1 + w) / ((g+1) + (g-1) w) (NACA 1135
-        // eqs. 128-130), T2/T1 their quotient, taken with one division
-        let p2_p1 = 1.0 + 2.0 * g * w / gp1;
-        let t2_t1 = p2_p1 * (gp1 + (g - 1.0) * w) / (gp1 * (1.0 + w));
+        // eqs. 128-130), T2/T1 = den / num their quotient. The divisions by constants of gamma
+        // do not wait for w, and X2 takes one division of its own instead of one after T2/T1:
+        // a single division lies between w and the next turn's beta.
+        let p2_p1 = 1.0 + w * (2.0 * g / gp1);
+        let (num, den) = (gp1 * (1.0 + w), p2_p1 * (gp1 + (g - 1.0) * w));
+        let t2_t1 = den / num;
         // Total temperature is conserved: X2 = X1 T1/T2, M2^2 = 2 (X2 - 1) / (g - 1).
-        let x2 = self.x_of(b) / t2_t1;
-        let u2 = 2.0 * (x2 - 1.0) / (g - 1.0);
+        let x2 = self.x_of(b) * num / den;
+        let u2 = (x2 - 1.0) * (2.0 / (g - 1.0));
         Some(Turned {
             p2_p1,
             t2_t1,
