@@ -228,6 +228,8 @@ struct March {
     prev_part: LowerPart,
     /// The lower forebody is still the one `forebody_recorded` marched.
     reuse: bool,
+    /// The upper surface is still the one `forebody_recorded` marched over those stations.
+    reuse_upper: bool,
     local: LocalStreams,
     sums: Sums,
     means: Means,
@@ -273,7 +275,8 @@ impl StageInputs {
     }
 }
 
-/// The lower-forebody march as [`Aero::forebody_recorded`] left it, panel by panel: what
+/// The lower-forebody march as [`Aero::forebody_recorded`] left it, panel by panel, with the
+/// upper surface over the same stations: what
 /// [`Aero::evaluate`] reuses while it meets the same freestream, gamma and panel angles (the
 /// march is then the same to the last bit), instead of marching the forebody a second time.
 #[derive(Debug, Clone, Default)]
@@ -283,6 +286,9 @@ pub struct ForebodyMarch {
     /// Surface angle to the freestream (rad), the state behind each panel and its
     /// `sqrt(M^2 - 1)` as the march carried it.
     panels: Vec<(f64, FlowState, f64)>,
+    /// The same for the upper surface over the lower forebody's stations: marched beside the
+    /// lower forebody, so that the two chains of turns overlap in the processor.
+    upper: Vec<(f64, FlowState, f64)>,
     /// The beam at the lower-forebody panels' mid-stations (work space of the march).
     beam: Vec<BeamPoint>,
 }
@@ -452,11 +458,13 @@ impl Aero {
             alpha_rad,
             deformation,
             &mut ForebodyMarch::default(),
+            false,
         )
     }
 
-    /// [`Aero::forebody`], recording the march in `record` for a following
-    /// [`Aero::evaluate`] with the same inputs (no allocation once `record` has grown).
+    /// [`Aero::forebody`], recording the march, and the upper surface's over the same stations,
+    /// in `record` for a following [`Aero::evaluate`] with the same inputs (no allocation once
+    /// `record` has grown).
     pub fn forebody_recorded(
         &self,
         freestream: &FlowState,
@@ -464,22 +472,28 @@ impl Aero {
         deformation: &dyn BeamDeformation,
         record: &mut ForebodyMarch,
     ) -> ModelResult<ForebodyFlow> {
-        self.forebody_march(freestream, alpha_rad, deformation, record)
+        self.forebody_march(freestream, alpha_rad, deformation, record, true)
     }
 
+    /// The march of [`Aero::forebody`] into `record`; `with_upper`: the upper surface over the
+    /// same stations as well, interleaved with the lower forebody (its turns do not wait for
+    /// the lower ones), for [`Aero::evaluate`] to resume.
     fn forebody_march(
         &self,
         freestream: &FlowState,
         alpha_rad: f64,
         deformation: &dyn BeamDeformation,
         record: &mut ForebodyMarch,
+        with_upper: bool,
     ) -> ModelResult<ForebodyFlow> {
         record.start = None;
         record.panels.clear();
+        record.upper.clear();
         check_freestream(freestream)?;
         require_finite(alpha_rad, "angle of attack")?;
         let g = &self.geometry;
         let mut m = Marcher::new(*freestream, self.options.gamma, R_AIR);
+        let mut upper = m;
         let mut shock = (1.0 / freestream.mach).asin();
         let mut sigma_last = g.tau_lower_rad;
         let stations = &self.mid_stations[..self.options.panels_forebody];
@@ -495,6 +509,12 @@ impl Aero {
             }
             record.panels.push((theta, m.state, m.beta()));
             sigma_last = sigma;
+            if with_upper {
+                let rigid = self.rigid_panels[i].0.rigid.1;
+                let theta_upper = surface_theta(true, rigid + beam.slope, alpha_rad);
+                upper.turn_to(theta_upper)?;
+                record.upper.push((theta_upper, upper.state, upper.beta()));
+            }
         }
         record.start = Some((*freestream, self.options.gamma));
         let lip = beam_at(deformation, g.forebody_m)?;
@@ -528,6 +548,7 @@ impl Aero {
             lower: Marcher::new(fs, gamma, R_AIR),
             prev_part: LowerPart::Forebody,
             reuse: out.forebody_march.start == Some((fs, gamma)),
+            reuse_upper: out.forebody_march.start == Some((fs, gamma)),
             local: LocalStreams::default(),
             sums: Sums::default(),
             means: Means::default(),
@@ -780,6 +801,7 @@ impl Aero {
                 lower,
                 prev_part,
                 reuse,
+                reuse_upper,
                 local,
                 ..
             } = m;
@@ -787,8 +809,14 @@ impl Aero {
             // the panels' directions to the freestream (as Panel::theta of their panels)
             let theta_upper = surface_theta(true, rigid_upper.rigid.1 + slope, alpha);
             let theta_lower = surface_theta(false, rigid_lower.rigid.1 + slope, alpha);
-            // upper surface, from the nose
-            upper.turn_to(theta_upper)?;
+            // upper surface, from the nose (over the forebody as `forebody_recorded` marched it)
+            let recorded = out.forebody_march.upper.get(i);
+            resume_or_turn(
+                upper,
+                recorded.filter(|_| *reuse_upper),
+                theta_upper,
+                reuse_upper,
+            )?;
             // lower surface
             let part = *part;
             let state = match part {
@@ -800,21 +828,10 @@ impl Aero {
                         // the nacelle underside starts afresh in the freestream at the cowl lip
                         *lower = Marcher::new(fs, gamma, R_AIR);
                     }
-                    // the lower forebody as `forebody_recorded` marched it, while the angles agree
-                    let recorded = if *reuse && part == LowerPart::Forebody {
-                        out.forebody_march.panels.get(i).copied()
-                    } else {
-                        None
-                    };
-                    match recorded {
-                        Some((t, state, beta)) if t == theta_lower => {
-                            lower.resume(state, theta_lower, beta);
-                        }
-                        _ => {
-                            *reuse = false;
-                            lower.turn_to(theta_lower)?;
-                        }
-                    }
+                    // the lower forebody as `forebody_recorded` marched it
+                    let recorded = out.forebody_march.panels.get(i);
+                    let usable = *reuse && part == LowerPart::Forebody;
+                    resume_or_turn(lower, recorded.filter(|_| usable), theta_lower, reuse)?;
                     if part == LowerPart::Nacelle {
                         local.under_nacelle = Some(Stream {
                             state: lower.state,
@@ -945,6 +962,27 @@ fn shock_angle_of_jump(m1: f64, p2_p1: f64, gamma: f64) -> f64 {
     (mn2.sqrt() / m1).min(1.0).asin()
 }
 
+/// Turns `m` to `theta_rad`, or takes the `recorded` point of a march (surface angle, state,
+/// beta) when its angle is `theta_rad`: the march is then the same to the last bit. The first
+/// point not taken clears `reuse` (the record's later points follow another chain).
+fn resume_or_turn(
+    m: &mut Marcher,
+    recorded: Option<&(f64, FlowState, f64)>,
+    theta_rad: f64,
+    reuse: &mut bool,
+) -> ModelResult<()> {
+    match recorded {
+        Some(&(t, state, beta)) if t == theta_rad => {
+            m.resume(state, theta_rad, beta);
+            Ok(())
+        }
+        _ => {
+            *reuse = false;
+            m.turn_to(theta_rad)
+        }
+    }
+}
+
 /// Each station interval between `breaks` (m): its ends and its mid-station. The one place the
 /// mid-stations are computed: the tables of the beam and of the wall temperatures are looked
 /// up by them to the bit.
@@ -1009,10 +1047,31 @@ mod tests {
         }
     }
 
+    /// A parabolic bend about mid-length, 1 cm at the ends of a 30 m beam: every panel turns.
+    struct Bent(f64);
+
+    impl BeamDeformation for Bent {
+        fn at(&self, s_m: f64) -> BeamPoint {
+            let c = 0.01 / (0.25 * self.0 * self.0);
+            let x = s_m - 0.5 * self.0;
+            BeamPoint {
+                w_m: c * x * x,
+                slope: 2.0 * c * x,
+                ..BeamPoint::default()
+            }
+        }
+    }
+
     /// Lift, drag and moment of `aero` at `alpha_rad` with the forebody march in `out` as the
     /// caller left it (the forebody flow itself computed fresh).
-    fn forces(aero: &Aero, fs: &FlowState, alpha_rad: f64, out: &mut AeroOutputs) -> [u64; 3] {
-        let fb = aero.forebody(fs, alpha_rad, &Rigid).unwrap();
+    fn forces(
+        aero: &Aero,
+        fs: &FlowState,
+        alpha_rad: f64,
+        beam: &dyn BeamDeformation,
+        out: &mut AeroOutputs,
+    ) -> [u64; 3] {
+        let fb = aero.forebody(fs, alpha_rad, beam).unwrap();
         let wall = aero.default_wall();
         let inp = AeroInputs {
             freestream: *fs,
@@ -1021,7 +1080,7 @@ mod tests {
             elevator_rad: 0.0,
             canard_rad: 0.0,
             cg_station_m: 0.5 * aero.geometry().length_m,
-            deformation: &Rigid,
+            deformation: beam,
             forebody: &fb,
             engine_exit: None,
             wall: &wall,
@@ -1032,20 +1091,40 @@ mod tests {
         [out.lift_n, out.drag_n, out.moment_nm].map(f64::to_bits)
     }
 
-    /// The recorded forebody march gives the bits of a fresh march when its inputs match, and
-    /// a stale record (another angle of attack) is not used (`regress_*`: the model's own
-    /// fresh evaluation).
+    /// The recorded forebody march (lower forebody and the upper surface over its stations)
+    /// gives the bits of a fresh march when its inputs match, and a stale record (another
+    /// angle of attack, another bend) is not used (`regress_*`: the model's own fresh
+    /// evaluation). The beam is bent, so that every panel turns.
     #[test]
     fn regress_recorded_forebody_march_changes_no_bit() {
         let aero = Aero::from_config(&parse(DEFAULT_VEHICLE_JSON).unwrap()).unwrap();
         let fs = us76(25_000.0).unwrap().flow_at_mach(8.0);
         let (a, b) = (2f64.to_radians(), 3f64.to_radians());
-        let fresh = |alpha| forces(&aero, &fs, alpha, &mut AeroOutputs::default());
+        let bent = Bent(aero.geometry().length_m);
+        let fresh = |alpha, beam: &dyn BeamDeformation| {
+            forces(&aero, &fs, alpha, beam, &mut AeroOutputs::default())
+        };
         let mut out = AeroOutputs::default();
-        aero.forebody_recorded(&fs, a, &Rigid, &mut out.forebody_march)
+        aero.forebody_recorded(&fs, a, &bent, &mut out.forebody_march)
             .unwrap();
-        assert!(!out.forebody_march.panels.is_empty());
-        assert_eq!(forces(&aero, &fs, a, &mut out), fresh(a), "matching record");
-        assert_eq!(forces(&aero, &fs, b, &mut out), fresh(b), "stale record");
+        let record = &out.forebody_march;
+        assert!(!record.panels.is_empty() && record.upper.len() == record.panels.len());
+        assert_eq!(
+            forces(&aero, &fs, a, &bent, &mut out),
+            fresh(a, &bent),
+            "matching"
+        );
+        assert_eq!(
+            forces(&aero, &fs, b, &bent, &mut out),
+            fresh(b, &bent),
+            "alpha"
+        );
+        aero.forebody_recorded(&fs, a, &bent, &mut out.forebody_march)
+            .unwrap();
+        assert_eq!(
+            forces(&aero, &fs, a, &Rigid, &mut out),
+            fresh(a, &Rigid),
+            "bend"
+        );
     }
 }

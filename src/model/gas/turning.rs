@@ -308,7 +308,10 @@ impl SmallTurn {
         let ib2 = ib * ib;
         let w1 = 0.5 * u * gp1 * ib;
         let w2 = 0.125 * u * gp1 * (gp1 + (2.0 * (g - 1.0) + gp1 * ib2) * ib2);
-        let w3 = u * gp1 * ib * (1.0 / 192.0)
+        let w3 = u
+            * gp1
+            * ib
+            * (1.0 / 192.0)
             * (3.0 * gp1 * gp1 * b2
                 + (24.0 * g * g - 24.0 * g - 16.0)
                 + ((54.0 * g * g - 36.0 * g + 6.0)
