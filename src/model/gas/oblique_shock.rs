@@ -478,6 +478,21 @@ mod tests {
         }
     }
 
+    /// Two weak roots at `f` of the maximum deflection agree: `sin^2(beta)` (`x`, a pair) to
+    /// 3e-15 relative and `w` (a pair) from 1e-3 of the maximum deflection to 1e-12, both to
+    /// 1e-9 beyond 0.9 of it (the tolerances of the two tests below).
+    fn assert_weak_roots_agree(f: f64, x: (f64, f64), w: (f64, f64), what: &str) {
+        let (x_tol, w_tol) = if f <= 0.9 {
+            (3e-15, 1e-12)
+        } else {
+            (1e-9, 1e-9)
+        };
+        assert!((x.0 / x.1 - 1.0).abs() < x_tol, "{what}");
+        if f >= 1e-3 {
+            assert!((w.0 / w.1 - 1.0).abs() < w_tol, "{what}");
+        }
+    }
+
     /// The weak root polished in `w` (no trigonometry) equals the one polished in beta (the
     /// general [`polish`]) over deflections from 1e-10 of the maximum to 0.999 of it:
     /// `sin^2(beta)` to 3e-15 relative (at the tiny deflections the increment
@@ -496,16 +511,8 @@ mod tests {
                     let x_w = polish_weak(m, delta, gamma, x0);
                     let x_beta = polish(m, delta, gamma, x0.sqrt().asin()).sin().powi(2);
                     let what = format!("g {gamma} M {m} f {f}: {x_w} {x_beta}");
-                    let (x_tol, w_tol) = if f <= 0.9 {
-                        (3e-15, 1e-12)
-                    } else {
-                        (1e-9, 1e-9)
-                    };
-                    assert!((x_w / x_beta - 1.0).abs() < x_tol, "{what}");
-                    if f >= 1e-3 {
-                        let (w_w, w_beta) = (m * m * x_w - 1.0, m * m * x_beta - 1.0);
-                        assert!((w_w / w_beta - 1.0).abs() < w_tol, "{what}");
-                    }
+                    let (w_w, w_beta) = (m * m * x_w - 1.0, m * m * x_beta - 1.0);
+                    assert_weak_roots_agree(f, (x_w, x_beta), (w_w, w_beta), &what);
                 }
             }
         }
@@ -539,16 +546,8 @@ mod tests {
                     let x_closed = polish_weak(m, delta, gamma, x0);
                     let x = (1.0 + w) / (m * m);
                     let what = format!("g {gamma} M {m} f {f}: {x} {x_closed}");
-                    let (x_tol, w_tol) = if f <= 0.9 {
-                        (3e-15, 1e-12)
-                    } else {
-                        (1e-9, 1e-9)
-                    };
-                    assert!((x / x_closed - 1.0).abs() < x_tol, "{what}");
-                    if f >= 1e-3 {
-                        let w_closed = m * m * x_closed - 1.0;
-                        assert!((w / w_closed - 1.0).abs() < w_tol, "{what}");
-                    }
+                    let w_closed = m * m * x_closed - 1.0;
+                    assert_weak_roots_agree(f, (x, x_closed), (w, w_closed), &what);
                 }
             }
         }
