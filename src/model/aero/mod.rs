@@ -811,12 +811,7 @@ impl Aero {
             let theta_lower = surface_theta(false, rigid_lower.rigid.1 + slope, alpha);
             // upper surface, from the nose (over the forebody as `forebody_recorded` marched it)
             let recorded = out.forebody_march.upper.get(i);
-            resume_or_turn(
-                upper,
-                recorded.filter(|_| *reuse_upper),
-                theta_upper,
-                reuse_upper,
-            )?;
+            resume_or_turn(upper, recorded, theta_upper, reuse_upper)?;
             // lower surface
             let part = *part;
             let state = match part {
@@ -830,8 +825,8 @@ impl Aero {
                     }
                     // the lower forebody as `forebody_recorded` marched it
                     let recorded = out.forebody_march.panels.get(i);
-                    let usable = *reuse && part == LowerPart::Forebody;
-                    resume_or_turn(lower, recorded.filter(|_| usable), theta_lower, reuse)?;
+                    let recorded = recorded.filter(|_| part == LowerPart::Forebody);
+                    resume_or_turn(lower, recorded, theta_lower, reuse)?;
                     if part == LowerPart::Nacelle {
                         local.under_nacelle = Some(Stream {
                             state: lower.state,
@@ -962,16 +957,17 @@ fn shock_angle_of_jump(m1: f64, p2_p1: f64, gamma: f64) -> f64 {
     (mn2.sqrt() / m1).min(1.0).asin()
 }
 
-/// Turns `m` to `theta_rad`, or takes the `recorded` point of a march (surface angle, state,
-/// beta) when its angle is `theta_rad`: the march is then the same to the last bit. The first
-/// point not taken clears `reuse` (the record's later points follow another chain).
+/// Turns `m` to `theta_rad`, or, while `reuse` holds, takes the `recorded` point of a march
+/// (surface angle, state, beta) when its angle is `theta_rad`: the march is then the same to
+/// the last bit. The first point not taken clears `reuse` (the record's later points follow
+/// another chain).
 fn resume_or_turn(
     m: &mut Marcher,
     recorded: Option<&(f64, FlowState, f64)>,
     theta_rad: f64,
     reuse: &mut bool,
 ) -> ModelResult<()> {
-    match recorded {
+    match recorded.filter(|_| *reuse) {
         Some(&(t, state, beta)) if t == theta_rad => {
             m.resume(state, theta_rad, beta);
             Ok(())
