@@ -425,6 +425,14 @@ impl Aero {
         s
     }
 
+    /// The (mid-station, length) (m) of each panel load of [`AeroOutputs::panels`], in its
+    /// order (for [`crate::model::structure::Structure::tabulate_panels`]).
+    pub fn panel_load_layout(&self) -> Vec<(f64, f64)> {
+        intervals(&self.breaks)
+            .map(|(s0, s1, sm)| (sm, s1 - s0))
+            .collect()
+    }
+
     pub fn options(&self) -> &AeroOptions {
         &self.options
     }

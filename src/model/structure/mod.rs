@@ -257,6 +257,13 @@ impl Structure {
         self.tables.stations_m = s;
     }
 
+    /// Makes every later mode solution tabulate the Gauss weights of the panels `panels`
+    /// (centre, length, m), in this order: [`Modes::generalized_forces`] then reads them when
+    /// it receives these panels, with the same numbers. Other panels are integrated as before.
+    pub fn tabulate_panels(&mut self, panels: &[(f64, f64)]) {
+        self.tables.panels = panels.to_vec();
+    }
+
     /// [`Structure::solve_modes`] into `modes`, tracked against what `modes` holds when
     /// `track`, with the scratch `work`: allocates nothing once `work` and `modes` have held a
     /// solution of this structure. On an error `modes` is unchanged.
@@ -296,15 +303,17 @@ mod tests {
         }
     }
 
-    /// The station table is a cache: at tabulated stations, in any order of look-up, and
-    /// off them, the deflection and the generalized forces are the interpolation's to the bit
-    /// (compared with a structure that tabulates nothing), also after a re-ordering of modes.
+    /// The station and panel tables are caches: at tabulated stations, in any order of
+    /// look-up, and off them, the deflection is the interpolation's to the bit, and so are the
+    /// generalized forces of the tabulated panels and of others (compared with a structure that
+    /// tabulates nothing), also after a re-ordering of modes.
     #[test]
     fn analytic_station_table_gives_the_interpolated_numbers() {
         let plain = Structure::default_vehicle().expect("config");
         let mut tabulating = plain.clone();
         let stations = [3.0, 10.25, 17.5, 26.0, 0.0, 30.0];
         tabulating.tabulate_stations(&stations);
+        tabulating.tabulate_panels(&[(10.25, 1.5), (26.0, 2.0)]);
         let t = TemperatureProfile::uniform(293.15);
         let a = plain.solve_modes(500.0, &t, None).expect("modes");
         let b = tabulating.solve_modes(500.0, &t, None).expect("modes");
@@ -318,14 +327,27 @@ mod tests {
             for s in [17.5, 3.0, 26.0, 26.0, 4.0, 0.0, 30.0, 10.25, 12.0] {
                 assert_same_bits(&da.at(s), &db.at(s), s);
             }
-            let panels = [(10.25, 1.5, 300.0), (26.0, 2.0, -40.0)];
             let points = [(17.5, 1e3), (12.0, -5e2)];
-            let (mut fa, mut fb) = ([0.0; 3], [0.0; 3]);
-            a.generalized_forces(&panels, &points, &mut fa)
-                .expect("forces");
-            b.generalized_forces(&panels, &points, &mut fb)
-                .expect("forces");
-            assert_eq!(fa.map(f64::to_bits), fb.map(f64::to_bits));
+            // the tabulated panels, then others: reversed, and one length changed
+            let tabulated = [(10.25, 1.5, 300.0), (26.0, 2.0, -40.0)];
+            let others = [
+                [(26.0, 2.0, -40.0), (10.25, 1.5, 300.0)],
+                [(10.25, 1.5, 300.0), (26.0, 2.5, -40.0)],
+            ];
+            for panels in std::iter::once(tabulated).chain(others) {
+                let (mut fa, mut fb) = ([0.0; 3], [0.0; 3]);
+                a.generalized_forces(&panels, &points, &mut fa)
+                    .expect("forces");
+                b.generalized_forces(&panels, &points, &mut fb)
+                    .expect("forces");
+                assert_eq!(fa.map(f64::to_bits), fb.map(f64::to_bits));
+                assert!(fa.iter().all(|f| f.is_finite() && *f != 0.0));
+            }
+            assert_eq!(
+                b.tabulated_panel_weights(&tabulated).map(<[f64]>::len),
+                Some(6)
+            );
+            assert!(b.tabulated_panel_weights(&others[0]).is_none());
         }
     }
 

@@ -34,6 +34,9 @@ pub(crate) struct BasisTables {
     /// and slopes ([`Modes`]): the fixed stations the aerodynamics and the generalized forces
     /// read at every evaluation.
     pub stations_m: Vec<f64>,
+    /// The panels (centre, length, m) whose line loads [`Modes::generalized_forces`] receives
+    /// at every evaluation, in that order: every solution tabulates their Gauss weights.
+    pub panels: Vec<(f64, f64)>,
 }
 
 impl BasisTables {
@@ -59,6 +62,7 @@ impl BasisTables {
             grid_intervals,
             grid_by_basis,
             stations_m: Vec::new(),
+            panels: Vec::new(),
         }
     }
 
@@ -104,6 +108,10 @@ pub struct Modes {
     /// the interpolation gives at those stations (to the bit), looked up instead of recomputed.
     stations_m: Vec<f64>,
     at_stations: Vec<[f64; 2]>,
+    /// The panels of [`BasisTables::panels`] and each one's Gauss weight on each mode
+    /// ([`Modes::panel_weight`]), panel-major `[p * modes + i]`: the same numbers to the bit.
+    panels: Vec<(f64, f64)>,
+    panel_weights: Vec<f64>,
 }
 
 /// Smallest |phi_i(0)| sqrt(total mass) accepted for the nose normalisation (a mode with a
@@ -439,6 +447,7 @@ fn build(tables: &BasisTables, w: &ModeWork, zeta: f64, modes: &mut Modes) {
     modes.grid_intervals = tables.grid_intervals;
     modes.grid_step_m = tables.length_m / tables.grid_intervals as f64;
     modes.stations_m.clone_from(&tables.stations_m);
+    modes.panels.clone_from(&tables.panels);
     modes.tabulate();
 }
 
@@ -528,6 +537,33 @@ impl Modes {
             }
         }
         self.at_stations = table;
+        let mut weights = std::mem::take(&mut self.panel_weights);
+        weights.clear();
+        for &(centre, len) in &self.panels {
+            let at = gauss_stations(centre, len).map(|g| self.located(g).0);
+            weights.extend((0..self.count()).map(|i| self.panel_weight(i, &at, len)));
+        }
+        self.panel_weights = weights;
+    }
+
+    /// The generalized force on mode `i` of a unit line load (N/m) over a panel of length `len`
+    /// (m) whose Gauss points are located at `at`: `len/2 (phi_i(g1) + phi_i(g2))` (m),
+    /// 2-point Gauss-Legendre.
+    #[inline]
+    fn panel_weight(&self, i: usize, at: &[Located; 2], len: f64) -> f64 {
+        let [a, b] = at;
+        0.5 * len * (self.interp(i, a.k, &a.w, 0) + self.interp(i, b.k, &b.w, 0))
+    }
+
+    /// The tabulated panel weights, if `panels` are the tabulated panels (same centres and
+    /// lengths, same order).
+    pub(crate) fn tabulated_panel_weights(&self, panels: &[(f64, f64, f64)]) -> Option<&[f64]> {
+        let same = panels.len() == self.panels.len()
+            && panels
+                .iter()
+                .zip(&self.panels)
+                .all(|(p, q)| p.0 == q.0 && p.1 == q.1);
+        same.then_some(&self.panel_weights)
     }
 
     /// Shape and slope of every mode at tabulated station `k`.
@@ -642,29 +678,25 @@ impl Modes {
             )));
         }
         out.iter_mut().for_each(|o| *o = 0.0);
-        let hint = Cell::new(0);
-        for &(centre, len, f) in panels {
-            let w = 0.5 * len * f;
-            let [g1, g2] = gauss_stations(centre, len);
-            // the two Gauss points of a panel are tabulated two apart (its mid-station between)
-            match self.station(g1, &hint) {
-                Some(k) if self.stations_m.get(k + 2) == Some(&g2) => {
-                    for ((o, t1), t2) in out
-                        .iter_mut()
-                        .zip(self.tabulated(k))
-                        .zip(self.tabulated(k + 2))
-                    {
-                        *o += w * t1[0];
-                        *o += w * t2[0];
+        let n = out.len();
+        match self.tabulated_panel_weights(panels) {
+            Some(weights) => {
+                for (&(_, _, f), w) in panels.iter().zip(weights.chunks_exact(n)) {
+                    for (o, w) in out.iter_mut().zip(w) {
+                        *o += f * w;
                     }
-                    hint.set(k + 2);
                 }
-                _ => {
-                    self.accumulate(g1, w, out, &hint);
-                    self.accumulate(g2, w, out, &hint);
+            }
+            None => {
+                for &(centre, len, f) in panels {
+                    let at = gauss_stations(centre, len).map(|g| self.located(g).0);
+                    for (i, o) in out.iter_mut().enumerate() {
+                        *o += f * self.panel_weight(i, &at, len);
+                    }
                 }
             }
         }
+        let hint = Cell::new(0);
         // a point without force adds nothing (a vehicle without a canard has one at station 0)
         for &(s, force) in points.iter().filter(|p| p.1 != 0.0) {
             self.accumulate(s, force, out, &hint);
@@ -799,8 +831,23 @@ impl BeamDeformation for ModalDeformation<'_> {
     /// aerodynamics reads them; a station off the table, or behind the walk, takes
     /// [`BeamDeformation::at`]. The same numbers as `at` at each station, to the bit.
     fn at_each(&self, stations_m: &[f64], out: &mut Vec<BeamPoint>) {
+        // the retained count as a constant where it is small, so that the modal sums unroll
+        match self.retained() {
+            1 => self.walk::<1>(stations_m, out),
+            2 => self.walk::<2>(stations_m, out),
+            3 => self.walk::<3>(stations_m, out),
+            4 => self.walk::<4>(stations_m, out),
+            _ => self.walk::<0>(stations_m, out),
+        }
+    }
+}
+
+impl ModalDeformation<'_> {
+    /// [`BeamDeformation::at_each`] for `N` retained modes (`N = 0`: any number).
+    fn walk<const N: usize>(&self, stations_m: &[f64], out: &mut Vec<BeamPoint>) {
         out.clear();
-        let (modes, n) = (self.modes, self.retained());
+        let modes = self.modes;
+        let n = if N == 0 { self.retained() } else { N };
         let (table, count) = (&modes.stations_m, modes.count());
         let mut k = 0;
         for &s in stations_m {

@@ -317,6 +317,7 @@ impl Plant {
             g.length_m,
         ]);
         structure.tabulate_stations(&stations);
+        structure.tabulate_panels(&aero.panel_load_layout());
         Ok(Plant {
             aero,
             engine: Engine::from_config(doc)?,
