@@ -298,12 +298,11 @@ pub struct ForebodyMarch {
 pub struct Aero {
     geometry: Geometry,
     options: AeroOptions,
-    /// Station breaks shared by the upper and the lower surface (m).
-    breaks: Vec<f64>,
-    /// The mid-stations of the station intervals (m), nose to tail ([`intervals`]).
+    /// The station intervals between the breaks shared by the upper and the lower surface,
+    /// nose to tail, with their rigid panels.
+    stations: Vec<StationInterval>,
+    /// Their mid-stations (m), nose to tail.
     mid_stations: Vec<f64>,
-    /// The rigid upper and lower panels of each station interval, and the lower part it lies in.
-    rigid_panels: Vec<(RigidPanel, RigidPanel, LowerPart)>,
     /// [`friction::run_factor`] of each chordwise panel of the elevator and of the canard
     /// (geometry only, computed once).
     elevator_runs: Vec<f64>,
@@ -311,6 +310,18 @@ pub struct Aero {
     bl: BoundaryLayerProps,
     /// The panels' skin-friction law (from `bl`).
     shear: WallShearLaw,
+}
+
+/// One station interval of the fuselage ([`intervals`]): its ends and mid-station (m), its
+/// rigid upper and lower panels and the lower part it lies in.
+#[derive(Debug, Clone, Copy)]
+struct StationInterval {
+    s0: f64,
+    s1: f64,
+    sm: f64,
+    upper: RigidPanel,
+    lower: RigidPanel,
+    part: LowerPart,
 }
 
 /// Per-evaluation constants.
@@ -366,7 +377,7 @@ impl Aero {
         };
         let g = &geometry;
         let exit_s = g.exit_station_m();
-        let rigid_panels = intervals(&breaks)
+        let stations: Vec<StationInterval> = intervals(&breaks)
             .map(|(s0, s1, sm)| {
                 let ds = s1 - s0;
                 let part = g.lower_part(sm);
@@ -375,11 +386,14 @@ impl Aero {
                     LowerPart::Nacelle => (s0 - g.forebody_m, s1 - g.forebody_m),
                     LowerPart::Aftbody => (s0 - exit_s, s1 - exit_s),
                 };
-                (
-                    RigidPanel::new(ds, g.upper(sm), (s0, s1)),
-                    RigidPanel::new(ds, g.lower(sm), run),
+                StationInterval {
+                    s0,
+                    s1,
+                    sm,
+                    upper: RigidPanel::new(ds, g.upper(sm), (s0, s1)),
+                    lower: RigidPanel::new(ds, g.lower(sm), run),
                     part,
-                )
+                }
             })
             .collect();
         let n = options.panels_control_surface;
@@ -387,13 +401,12 @@ impl Aero {
         let canard_runs = geometry
             .canard
             .map_or_else(Vec::new, |c| control_surface::run_factors(&c, n));
-        let mid_stations = intervals(&breaks).map(|(_, _, sm)| sm).collect();
+        let mid_stations = stations.iter().map(|st| st.sm).collect();
         Ok(Aero {
             geometry,
             options,
-            breaks,
+            stations,
             mid_stations,
-            rigid_panels,
             elevator_runs,
             canard_runs,
             bl,
@@ -418,7 +431,7 @@ impl Aero {
         let g = &self.geometry;
         let mut s = vec![g.forebody_m, g.elevator.hinge_s_m];
         s.extend(g.canard.map(|c| c.hinge_s_m));
-        for (s0, s1, sm) in intervals(&self.breaks) {
+        for &StationInterval { s0, s1, sm, .. } in &self.stations {
             s.push(sm);
             s.extend(crate::model::structure::gauss_stations(sm, s1 - s0));
         }
@@ -428,8 +441,9 @@ impl Aero {
     /// The (mid-station, length) (m) of each panel load of [`AeroOutputs::panels`], in its
     /// order (for [`crate::model::structure::Structure::tabulate_panels`]).
     pub fn panel_load_layout(&self) -> Vec<(f64, f64)> {
-        intervals(&self.breaks)
-            .map(|(s0, s1, sm)| (sm, s1 - s0))
+        self.stations
+            .iter()
+            .map(|st| (st.sm, st.s1 - st.s0))
             .collect()
     }
 
@@ -518,7 +532,7 @@ impl Aero {
             record.panels.push((theta, m.state, m.beta()));
             sigma_last = sigma;
             if with_upper {
-                let rigid = self.rigid_panels[i].0.rigid.1;
+                let rigid = self.stations[i].upper.rigid.1;
                 let theta_upper = surface_theta(true, rigid + beam.slope, alpha_rad);
                 upper.turn_to(theta_upper)?;
                 record.upper.push((theta_upper, upper.state, upper.beta()));
@@ -716,8 +730,15 @@ impl Aero {
         self.march_states(ctx, exit, m, out)?;
         self.fuselage_shear(ctx, first, out)?;
         let g = &self.geometry;
-        let stations = intervals(&self.breaks).zip(&self.rigid_panels).enumerate();
-        for (i, ((s0, s1, sm), (rigid_upper, rigid_lower, part))) in stations.skip(first) {
+        for (i, st) in self.stations.iter().enumerate().skip(first) {
+            let StationInterval {
+                s0,
+                s1,
+                sm,
+                upper: ref rigid_upper,
+                lower: ref rigid_lower,
+                part,
+            } = *st;
             if let Some(cp) = out.aftbody_march.as_mut().filter(|cp| cp.next == i) {
                 cp.sums = m.sums;
                 cp.means = m.means;
@@ -798,9 +819,16 @@ impl Aero {
             && inp.forebody.shock_angle_rad > inp.forebody.lip_z_m.atan2(inp.forebody.lip_x_m);
         let canard_s = g.canard.map(|c| c.hinge_s_m);
         out.marched.truncate(m.next);
-        let stations = intervals(&self.breaks).zip(&self.rigid_panels).enumerate();
-        for (i, ((s0, s1, sm), (rigid_upper, rigid_lower, part))) in stations.skip(m.next) {
-            if *part == LowerPart::Aftbody && out.aftbody_march.is_none() {
+        for (i, st) in self.stations.iter().enumerate().skip(m.next) {
+            let StationInterval {
+                s0,
+                s1,
+                sm,
+                upper: ref rigid_upper,
+                lower: ref rigid_lower,
+                part,
+            } = *st;
+            if part == LowerPart::Aftbody && out.aftbody_march.is_none() {
                 m.next = i;
                 out.aftbody_march = Some(*m);
             }
@@ -821,7 +849,6 @@ impl Aero {
             let recorded = out.forebody_march.upper.get(i);
             resume_or_turn(upper, recorded, theta_upper, reuse_upper)?;
             // lower surface
-            let part = *part;
             let state = match part {
                 LowerPart::Forebody | LowerPart::Nacelle => {
                     if part == LowerPart::Nacelle
@@ -860,7 +887,7 @@ impl Aero {
             }
             out.marched.push([upper.state, state]);
         }
-        m.next = self.rigid_panels.len();
+        m.next = self.stations.len();
         Ok(())
     }
 
