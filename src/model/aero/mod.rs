@@ -593,7 +593,7 @@ impl Aero {
         match (stage, march) {
             (Some(stage), _) if stage.inputs == now => {
                 let (ctx, exit) = self.context(inp)?;
-                self.finish(&ctx, &exit, stage, out)?;
+                self.finish(&ctx, &exit, &stage, out)?;
                 out.fuselage_stage = Some(stage);
                 Ok(())
             }
@@ -628,7 +628,7 @@ impl Aero {
             means: march.means,
             local: march.local,
         };
-        self.finish(ctx, exit, stage, out)?;
+        self.finish(ctx, exit, &stage, out)?;
         out.fuselage_stage = Some(stage);
         Ok(())
     }
@@ -687,7 +687,7 @@ impl Aero {
         &self,
         ctx: &Ctx,
         exit: &FlowState,
-        stage: FuselageStage,
+        stage: &FuselageStage,
         out: &mut AeroOutputs,
     ) -> ModelResult<()> {
         let FuselageStage {
@@ -695,7 +695,7 @@ impl Aero {
             mut means,
             local,
             ..
-        } = stage;
+        } = *stage;
         self.control_surfaces(ctx, exit, &local, &mut sums, &mut means, out)?;
         let alpha = ctx.inp.alpha_rad;
         out.steady = sums.steady.wind(alpha);

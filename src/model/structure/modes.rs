@@ -451,6 +451,17 @@ fn build(tables: &BasisTables, w: &ModeWork, zeta: f64, modes: &mut Modes) {
     modes.tabulate();
 }
 
+/// `out += sum_p f_p w_p` over the panel loads `panels` (their forces f_p), with `w_p` the
+/// `out.len()` weights of panel p in `weights`, for `N` modes (`N = 0`: any number).
+fn add_weighted<const N: usize>(out: &mut [f64], panels: &[(f64, f64, f64)], weights: &[f64]) {
+    let n = if N == 0 { out.len() } else { N };
+    for (&(_, _, f), w) in panels.iter().zip(weights.chunks_exact(n)) {
+        for (o, w) in out[..n].iter_mut().zip(&w[..n]) {
+            *o += f * w;
+        }
+    }
+}
+
 /// The two Gauss-Legendre points (+-1/sqrt(3) of the half-length) of the interval of length
 /// `len` about `centre` (m), at which [`Modes::generalized_forces`] integrates a panel's load.
 pub fn gauss_stations(centre: f64, len: f64) -> [f64; 2] {
@@ -680,13 +691,14 @@ impl Modes {
         out.iter_mut().for_each(|o| *o = 0.0);
         let n = out.len();
         match self.tabulated_panel_weights(panels) {
-            Some(weights) => {
-                for (&(_, _, f), w) in panels.iter().zip(weights.chunks_exact(n)) {
-                    for (o, w) in out.iter_mut().zip(w) {
-                        *o += f * w;
-                    }
-                }
-            }
+            // the mode count as a constant where it is small, so that the sums unroll
+            Some(weights) => match n {
+                1 => add_weighted::<1>(out, panels, weights),
+                2 => add_weighted::<2>(out, panels, weights),
+                3 => add_weighted::<3>(out, panels, weights),
+                4 => add_weighted::<4>(out, panels, weights),
+                _ => add_weighted::<0>(out, panels, weights),
+            },
             None => {
                 for &(centre, len, f) in panels {
                     let at = gauss_stations(centre, len).map(|g| self.located(g).0);
