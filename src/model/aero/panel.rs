@@ -270,8 +270,12 @@ pub(super) fn beam_at_each(
     out: &mut Vec<BeamPoint>,
 ) -> ModelResult<()> {
     d.at_each(stations_m, out);
-    // one test over all points in the usual case
-    if out.iter().fold(0.0, |acc, b| acc + finite_probe(b)) == 0.0 {
+    // one test over all points in the usual case: a sum of finite values is finite unless it
+    // overflows (then each point is checked, as for a value that is not finite)
+    let sum = out.iter().fold(0.0, |acc, b| {
+        acc + b.w_m + b.slope + b.w_dot_m_s + b.slope_dot
+    });
+    if sum.is_finite() {
         return Ok(());
     }
     out.iter().try_for_each(check_beam)
@@ -324,5 +328,43 @@ mod tests {
             let nan = sin_cos_turned(bsc, base, f64::NAN);
             assert!(nan.0.is_nan() && nan.1.is_nan());
         }
+    }
+
+    /// The beam read over many stations fails, naming the quantity, when any value is not
+    /// finite (NaN or infinite, at the first station, in the middle or at the last), and not
+    /// when the values are finite but their sum overflows.
+    #[test]
+    fn regress_beam_reads_reject_values_that_are_not_finite() {
+        struct Table(Vec<BeamPoint>);
+        impl BeamDeformation for Table {
+            fn at(&self, s_m: f64) -> BeamPoint {
+                self.0[s_m as usize]
+            }
+        }
+        let stations: Vec<f64> = (0..8).map(f64::from).collect();
+        let point = |v: f64| BeamPoint {
+            w_m: v,
+            slope: v,
+            w_dot_m_s: v,
+            slope_dot: v,
+        };
+        let mut out = Vec::new();
+        let huge = Table(vec![point(1e308); 8]);
+        beam_at_each(&huge, &stations, &mut out).expect("finite values pass");
+        assert_eq!(out.len(), 8);
+        for (k, bad, what) in [
+            (0, f64::NAN, "beam deflection"),
+            (4, f64::INFINITY, "beam deflection"),
+            (7, f64::NEG_INFINITY, "beam deflection"),
+        ] {
+            let mut t = Table(vec![point(1e-3); 8]);
+            t.0[k].w_m = bad;
+            let e = beam_at_each(&t, &stations, &mut out).expect_err("not finite");
+            assert!(e.to_string().contains(what), "{e}");
+        }
+        let mut t = Table(vec![point(1e-3); 8]);
+        t.0[5].slope_dot = f64::NAN;
+        let e = beam_at_each(&t, &stations, &mut out).expect_err("not finite");
+        assert!(e.to_string().contains("beam slope rate"), "{e}");
     }
 }
