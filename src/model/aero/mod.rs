@@ -731,14 +731,6 @@ impl Aero {
         self.fuselage_shear(ctx, first, out)?;
         let g = &self.geometry;
         for (i, st) in self.stations.iter().enumerate().skip(first) {
-            let StationInterval {
-                s0,
-                s1,
-                sm,
-                upper: ref rigid_upper,
-                lower: ref rigid_lower,
-                part,
-            } = *st;
             if let Some(cp) = out.aftbody_march.as_mut().filter(|cp| cp.next == i) {
                 cp.sums = m.sums;
                 cp.means = m.means;
@@ -747,32 +739,32 @@ impl Aero {
             }
             let (sums, means) = (&mut m.sums, &mut m.means);
             let [upper_state, lower_state] = out.marched[i];
-            let ds = s1 - s0;
+            let ds = st.s1 - st.s0;
             let beam = out.beam[i];
             let turn = SlopeTurn::new(beam.slope);
             // upper surface, from the nose
-            let pu = Panel::fuselage(true, i, sm, rigid_upper, &beam, &turn);
+            let pu = Panel::fuselage(true, i, st.sm, &st.upper, &beam, &turn);
             let fu = self.panel_force_sheared(ctx, &pu, &upper_state, out.shear_x5[2 * i])?;
             sums.add(&fu, (pu.s_m, pu.z_m), ctx.cg);
-            if sm < g.forebody_m {
+            if st.sm < g.forebody_m {
                 means.upper_fore.add(fu.p_total, pu.len_m);
             } else {
                 means.upper_aft.add(fu.p_total, pu.len_m);
             }
             push_edge(&mut out.edges, &pu, &upper_state, fu.p_total);
             // lower surface
-            let mean = match part {
+            let mean = match st.part {
                 LowerPart::Forebody => &mut means.lower_fore,
                 LowerPart::Nacelle => &mut means.nacelle,
                 LowerPart::Aftbody => &mut means.aftbody,
             };
-            let pl = Panel::fuselage(false, i, sm, rigid_lower, &beam, &turn);
+            let pl = Panel::fuselage(false, i, st.sm, &st.lower, &beam, &turn);
             let fl = self.panel_force_sheared(ctx, &pl, &lower_state, out.shear_x5[2 * i + 1])?;
             sums.add(&fl, (pl.s_m, pl.z_m), ctx.cg);
             mean.add(fl.p_total, pl.len_m);
             push_edge(&mut out.edges, &pl, &lower_state, fl.p_total);
             out.panels.push(PanelLoad {
-                s_m: sm,
+                s_m: st.sm,
                 ds_m: ds,
                 fz_n_per_m: (fu.fz() + fl.fz()) / ds,
             });
@@ -820,15 +812,7 @@ impl Aero {
         let canard_s = g.canard.map(|c| c.hinge_s_m);
         out.marched.truncate(m.next);
         for (i, st) in self.stations.iter().enumerate().skip(m.next) {
-            let StationInterval {
-                s0,
-                s1,
-                sm,
-                upper: ref rigid_upper,
-                lower: ref rigid_lower,
-                part,
-            } = *st;
-            if part == LowerPart::Aftbody && out.aftbody_march.is_none() {
+            if st.part == LowerPart::Aftbody && out.aftbody_march.is_none() {
                 m.next = i;
                 out.aftbody_march = Some(*m);
             }
@@ -843,12 +827,13 @@ impl Aero {
             } = m;
             let slope = out.beam[i].slope;
             // the panels' directions to the freestream (as Panel::theta of their panels)
-            let theta_upper = surface_theta(true, rigid_upper.rigid.1 + slope, alpha);
-            let theta_lower = surface_theta(false, rigid_lower.rigid.1 + slope, alpha);
+            let theta_upper = surface_theta(true, st.upper.rigid.1 + slope, alpha);
+            let theta_lower = surface_theta(false, st.lower.rigid.1 + slope, alpha);
             // upper surface, from the nose (over the forebody as `forebody_recorded` marched it)
             let recorded = out.forebody_march.upper.get(i);
             resume_or_turn(upper, recorded, theta_upper, reuse_upper)?;
             // lower surface
+            let part = st.part;
             let state = match part {
                 LowerPart::Forebody | LowerPart::Nacelle => {
                     if part == LowerPart::Nacelle
@@ -870,10 +855,12 @@ impl Aero {
                     }
                     lower.state
                 }
-                LowerPart::Aftbody => plume(exit, fs.p_pa, sm - exit_s, g.aftbody_m, gamma, R_AIR),
+                LowerPart::Aftbody => {
+                    plume(exit, fs.p_pa, st.sm - exit_s, g.aftbody_m, gamma, R_AIR)
+                }
             };
             *prev_part = part;
-            if canard_s.is_some_and(|c| c >= s0 && c <= s1) {
+            if canard_s.is_some_and(|c| c >= st.s0 && c <= st.s1) {
                 local.canard = Some([
                     Stream {
                         state,
