@@ -4,10 +4,11 @@
 use super::accumulators::{Mean, Sums};
 use super::friction::run_factor;
 use super::geometry::Plate;
-use super::panel::{beam_at, Panel};
+use super::panel::Panel;
 use super::waves::Marcher;
 use super::{Aero, Ctx};
 use crate::model::constants::R_AIR;
+use crate::model::deformation::BeamPoint;
 use crate::model::error::ModelResult;
 use crate::model::flow::FlowState;
 
@@ -69,22 +70,17 @@ pub(super) fn run_factors(plate: &Plate, n: usize) -> Vec<f64> {
 
 impl Aero {
     /// Leading-edge position (station, depth) of `plate` at deflection `delta` (rad, trailing
-    /// edge down), on the deformed beam (m).
-    pub(super) fn leading_edge(
-        &self,
-        ctx: &Ctx,
-        plate: &Plate,
-        delta: f64,
-    ) -> ModelResult<(f64, f64)> {
-        let beam = beam_at(ctx.inp.deformation, plate.hinge_s_m)?;
+    /// edge down), on the beam deformed as `beam` at its hinge (m).
+    pub(super) fn leading_edge(plate: &Plate, beam: &BeamPoint, delta: f64) -> (f64, f64) {
         let (sn, cs) = (delta + beam.slope).sin_cos();
-        Ok((
+        (
             plate.hinge_s_m - 0.5 * plate.chord_m * cs,
             plate.hinge_z_m + beam.w_m - 0.5 * plate.chord_m * sn,
-        ))
+        )
     }
 
-    /// The plate deflected by `delta` (trailing edge down) plus the beam slope at the hinge, its
+    /// The plate deflected by `delta` (trailing edge down) plus the beam slope at the hinge
+    /// (`beam`: the beam there), its
     /// lower face reached by `lower` and its upper face by `upper` (each in its face's
     /// convention); `runs` are its panels' [`run_factors`]. Returns the z-force on the plate
     /// (N/m, down).
@@ -94,13 +90,13 @@ impl Aero {
         ctx: &Ctx,
         plate: &Plate,
         runs: &[f64],
+        beam: &BeamPoint,
         delta: f64,
         faces: [Stream; 2],
         sums: &mut Sums,
         means: FaceMeans,
     ) -> ModelResult<f64> {
         let inp = ctx.inp;
-        let beam = beam_at(inp.deformation, plate.hinge_s_m)?;
         let sigma = delta + beam.slope;
         let n = self.options.panels_control_surface;
         let dl = plate.chord_m / n as f64;

@@ -895,7 +895,8 @@ impl Aero {
             theta_rad: 0.0,
         };
         let elevator = g.elevator;
-        let (le_s, le_z) = self.leading_edge(ctx, &elevator, inp.elevator_rad)?;
+        let elevator_beam = beam_at(inp.deformation, elevator.hinge_s_m)?;
+        let (le_s, le_z) = Aero::leading_edge(&elevator, &elevator_beam, inp.elevator_rad);
         let shear_z = g.z_inlet_m()
             + g.inlet_height_m
             + beam_at(inp.deformation, le_s.clamp(0.0, g.length_m))?.w_m;
@@ -932,6 +933,7 @@ impl Aero {
             ctx,
             &elevator,
             &self.elevator_runs,
+            &elevator_beam,
             inp.elevator_rad,
             faces,
             sums,
@@ -951,6 +953,7 @@ impl Aero {
                     ctx,
                     c,
                     &self.canard_runs,
+                    &beam_at(inp.deformation, c.hinge_s_m)?,
                     inp.canard_rad,
                     faces,
                     sums,
