@@ -289,7 +289,8 @@ pub struct ForebodyMarch {
     /// The same for the upper surface over the lower forebody's stations: marched beside the
     /// lower forebody, so that the two chains of turns overlap in the processor.
     upper: Vec<(f64, FlowState, f64)>,
-    /// The beam at the lower-forebody panels' mid-stations (work space of the march).
+    /// The beam at the lower-forebody panels' mid-stations (work space of the march); at every
+    /// panel's mid-station after [`Aero::forebody_recorded`], for [`Aero::evaluate_recorded`].
     beam: Vec<BeamPoint>,
 }
 
@@ -519,7 +520,13 @@ impl Aero {
         let mut shock = (1.0 / freestream.mach).asin();
         let mut sigma_last = g.tau_lower_rad;
         let stations = &self.mid_stations[..self.options.panels_forebody];
-        beam_at_each(deformation, stations, &mut record.beam)?;
+        // recorded: the beam at every panel's mid-station, for the evaluation that follows
+        let read = if with_upper {
+            &self.mid_stations[..]
+        } else {
+            stations
+        };
+        beam_at_each(deformation, read, &mut record.beam)?;
         for i in 0..stations.len() {
             let beam = record.beam[i];
             let sigma = g.tau_lower_rad + beam.slope;
@@ -557,13 +564,39 @@ impl Aero {
     /// Full evaluation; fills `out` (reuse it between calls: no allocation once the vectors have
     /// grown to size).
     pub fn evaluate(&self, inp: &AeroInputs, out: &mut AeroOutputs) -> ModelResult<()> {
+        self.evaluate_reading(inp, out, false)
+    }
+
+    /// [`Aero::evaluate`] right after [`Aero::forebody_recorded`] into `out.forebody_march`
+    /// with the same `inp.deformation` (the caller vouches for it): the beam is read from that
+    /// record instead of again. The same results to the bit; a record of another freestream or
+    /// without the beam at every station is not used.
+    pub fn evaluate_recorded(&self, inp: &AeroInputs, out: &mut AeroOutputs) -> ModelResult<()> {
+        self.evaluate_reading(inp, out, true)
+    }
+
+    /// [`Aero::evaluate`], with the beam from the forebody record when `recorded` allows it.
+    fn evaluate_reading(
+        &self,
+        inp: &AeroInputs,
+        out: &mut AeroOutputs,
+        recorded: bool,
+    ) -> ModelResult<()> {
         out.fuselage_stage = None;
         out.aftbody_march = None;
         let (ctx, exit) = self.context(inp)?;
         out.panels.clear();
         out.edges.clear();
-        beam_at_each(inp.deformation, &self.mid_stations, &mut out.beam)?;
         let (fs, gamma) = (inp.freestream, self.options.gamma);
+        let record = &out.forebody_march;
+        if recorded
+            && record.start == Some((fs, gamma))
+            && record.beam.len() == self.mid_stations.len()
+        {
+            out.beam.clone_from(&record.beam);
+        } else {
+            beam_at_each(inp.deformation, &self.mid_stations, &mut out.beam)?;
+        }
         let march = March {
             next: 0,
             upper: Marcher::new(fs, gamma, R_AIR),
@@ -1092,6 +1125,19 @@ mod tests {
         beam: &dyn BeamDeformation,
         out: &mut AeroOutputs,
     ) -> [u64; 3] {
+        forces_of(aero, fs, alpha_rad, beam, out, false)
+    }
+
+    /// [`forces`] by [`Aero::evaluate_recorded`] when `recorded`, by [`Aero::evaluate`]
+    /// otherwise.
+    fn forces_of(
+        aero: &Aero,
+        fs: &FlowState,
+        alpha_rad: f64,
+        beam: &dyn BeamDeformation,
+        out: &mut AeroOutputs,
+        recorded: bool,
+    ) -> [u64; 3] {
         let fb = aero.forebody(fs, alpha_rad, beam).unwrap();
         let wall = aero.default_wall();
         let inp = AeroInputs {
@@ -1108,7 +1154,11 @@ mod tests {
             piston: PistonTheory::Linear,
             piston_reference_m_s: None,
         };
-        aero.evaluate(&inp, out).unwrap();
+        if recorded {
+            aero.evaluate_recorded(&inp, out).unwrap();
+        } else {
+            aero.evaluate(&inp, out).unwrap();
+        }
         [out.lift_n, out.drag_n, out.moment_nm].map(f64::to_bits)
     }
 
@@ -1147,5 +1197,37 @@ mod tests {
             fresh(a, &Rigid),
             "bend"
         );
+    }
+
+    /// The beam of the forebody record: after `forebody_recorded`, `evaluate_recorded` gives
+    /// the bits of a fresh evaluation; a record of another freestream is not used; and the
+    /// record is what it reads (with a deformation other than the recorded one, against its
+    /// contract, the panels keep the recorded bend: the forces are not the fresh ones).
+    #[test]
+    fn regress_recorded_beam_changes_no_bit() {
+        let aero = Aero::from_config(&parse(DEFAULT_VEHICLE_JSON).unwrap()).unwrap();
+        let (fs, other) = {
+            let atm = us76(25_000.0).unwrap();
+            (atm.flow_at_mach(8.0), atm.flow_at_mach(7.5))
+        };
+        let a = 2f64.to_radians();
+        let bent = Bent(aero.geometry().length_m);
+        let fresh = |fs: &FlowState, beam: &dyn BeamDeformation| {
+            forces(&aero, fs, a, beam, &mut AeroOutputs::default())
+        };
+        let mut out = AeroOutputs::default();
+        aero.forebody_recorded(&fs, a, &bent, &mut out.forebody_march)
+            .unwrap();
+        let recorded = forces_of(&aero, &fs, a, &bent, &mut out, true);
+        assert_eq!(recorded, fresh(&fs, &bent), "matching");
+        assert_ne!(fresh(&fs, &bent), fresh(&fs, &Rigid));
+        aero.forebody_recorded(&fs, a, &bent, &mut out.forebody_march)
+            .unwrap();
+        let record_used = forces_of(&aero, &fs, a, &Rigid, &mut out, true);
+        assert_ne!(record_used, fresh(&fs, &Rigid), "the record is read");
+        aero.forebody_recorded(&other, a, &bent, &mut out.forebody_march)
+            .unwrap();
+        let stale = forces_of(&aero, &fs, a, &Rigid, &mut out, true);
+        assert_eq!(stale, fresh(&fs, &Rigid), "another freestream");
     }
 }

@@ -462,7 +462,8 @@ impl Vehicle {
         if after {
             plant.aero.evaluate_after(&aero_in, &mut scratch.aero)?;
         } else {
-            plant.aero.evaluate(&aero_in, &mut scratch.aero)?;
+            // `front` has just recorded the forebody with this deformation
+            plant.aero.evaluate_recorded(&aero_in, &mut scratch.aero)?;
             scratch.kept_x.clear();
             scratch.kept_x.extend_from_slice(x);
         }
