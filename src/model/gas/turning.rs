@@ -122,17 +122,69 @@ pub fn series_order(eps: f64) -> usize {
         .map_or(ORDER, |&(order, _)| order)
 }
 
+/// The constants of gamma that the small-turn forms read, computed once per gas instead of at
+/// every turn (each by the expression the forms wrote out before: the same bits).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TurnGas {
+    gamma: f64,
+    /// gamma lies in the band [`SERIES_GAMMA`] of the series' error bound.
+    in_band: bool,
+    /// (g+1)/2 and (g-1)/2.
+    h0: f64,
+    h1: f64,
+    /// g + 1, g - 1 and 2 (g - 1).
+    gp1: f64,
+    gm1: f64,
+    two_gm1: f64,
+    /// The polynomials in g of the small shock's third-order coefficient (`SmallTurn::shock`):
+    /// 3 (g+1)^2, 24 g^2 - 24 g - 16, 54 g^2 - 36 g + 6, 48 g^2 + 24 g - 24, 15 (g+1)^2.
+    w3: [f64; 5],
+    /// 2 g / (g+1) (p2/p1 - 1 per w) and 2 / (g-1) (M^2 per X - 1).
+    p_per_w: f64,
+    u_per_x: f64,
+}
+
+impl TurnGas {
+    pub fn new(gamma: f64) -> TurnGas {
+        let g = gamma;
+        let gp1 = g + 1.0;
+        TurnGas {
+            gamma,
+            in_band: gamma >= SERIES_GAMMA.0 && gamma <= SERIES_GAMMA.1,
+            h0: 0.5 * (gamma + 1.0),
+            h1: 0.5 * (gamma - 1.0),
+            gp1,
+            gm1: g - 1.0,
+            two_gm1: 2.0 * (g - 1.0),
+            w3: [
+                3.0 * gp1 * gp1,
+                24.0 * g * g - 24.0 * g - 16.0,
+                54.0 * g * g - 36.0 * g + 6.0,
+                48.0 * g * g + 24.0 * g - 24.0,
+                15.0 * gp1 * gp1,
+            ],
+            p_per_w: 2.0 * g / gp1,
+            u_per_x: 2.0 / (g - 1.0),
+        }
+    }
+
+    /// The ratio of specific heats.
+    pub fn gamma(&self) -> f64 {
+        self.gamma
+    }
+}
+
 /// Turns the stream at Mach `m1` through `turn_rad` (positive: into the flow, a weak oblique
 /// shock; negative: a Prandtl-Meyer expansion; zero: nothing). Small turns take the forms of the
 /// module doc, larger ones the exact solvers, whose errors they pass on (`DetachedShock`,
 /// `ExpansionLimit`, `InvalidInput`).
 pub fn turn(m1: f64, turn_rad: f64, gamma: f64) -> ModelResult<Turned> {
-    turn_from(m1, beta_of(m1), turn_rad, gamma)
+    turn_from(m1, beta_of(m1), turn_rad, &TurnGas::new(gamma))
 }
 
 /// [`turn`] with `beta1 = sqrt(M1^2 - 1)` given (a march carries it from the turn before, as
-/// [`Turned::beta2`]).
-pub fn turn_from(m1: f64, beta1: f64, turn_rad: f64, gamma: f64) -> ModelResult<Turned> {
+/// [`Turned::beta2`]), in the gas `gas`.
+pub fn turn_from(m1: f64, beta1: f64, turn_rad: f64, gas: &TurnGas) -> ModelResult<Turned> {
     if turn_rad == 0.0 && m1.is_finite() && m1 >= 1.0 {
         return Ok(Turned {
             p2_p1: 1.0,
@@ -141,7 +193,7 @@ pub fn turn_from(m1: f64, beta1: f64, turn_rad: f64, gamma: f64) -> ModelResult<
             beta2: beta1,
         });
     }
-    if let Some(small) = SmallTurn::new(m1, beta1, turn_rad, gamma) {
+    if let Some(small) = SmallTurn::of(m1, beta1, turn_rad, gas) {
         let done = if turn_rad > 0.0 {
             small.shock()
         } else {
@@ -151,7 +203,7 @@ pub fn turn_from(m1: f64, beta1: f64, turn_rad: f64, gamma: f64) -> ModelResult<
             return Ok(t);
         }
     }
-    exact(m1, turn_rad, gamma)
+    exact(m1, turn_rad, gas.gamma)
 }
 
 /// `sqrt(M^2 - 1)`, NaN below Mach 1.
@@ -185,7 +237,7 @@ struct SmallTurn {
     theta: f64,
     /// |theta| M1^4 / beta^3
     eps: f64,
-    gamma: f64,
+    gas: TurnGas,
     /// M1^2
     u: f64,
     /// sqrt(M1^2 - 1)
@@ -195,8 +247,15 @@ struct SmallTurn {
 impl SmallTurn {
     /// `None` unless `m1`, `theta`, `gamma` lie in the small-turn domain (NaN is outside);
     /// `beta1 = sqrt(M1^2 - 1)`.
+    #[cfg(test)]
     fn new(m1: f64, beta1: f64, theta: f64, gamma: f64) -> Option<SmallTurn> {
-        if !(m1 >= SERIES_MIN_MACH && gamma >= SERIES_GAMMA.0 && gamma <= SERIES_GAMMA.1) {
+        SmallTurn::of(m1, beta1, theta, &TurnGas::new(gamma))
+    }
+
+    /// [`SmallTurn::new`] in the gas `gas`.
+    #[inline(always)]
+    fn of(m1: f64, beta1: f64, theta: f64, gas: &TurnGas) -> Option<SmallTurn> {
+        if !(m1 >= SERIES_MIN_MACH && gas.in_band) {
             return None;
         }
         let beta = beta1;
@@ -205,7 +264,7 @@ impl SmallTurn {
         (eps <= SERIES_MAX_EPS).then_some(SmallTurn {
             theta,
             eps,
-            gamma,
+            gas: *gas,
             u,
             beta,
         })
@@ -213,14 +272,14 @@ impl SmallTurn {
 
     /// `X = T0/T = (g+1)/2 + (g-1)/2 beta^2` at `beta`.
     fn x_of(&self, beta: f64) -> f64 {
-        0.5 * (self.gamma + 1.0) + 0.5 * (self.gamma - 1.0) * beta * beta
+        self.gas.h0 + self.gas.h1 * beta * beta
     }
 
     /// Taylor coefficients (in theta) of beta(theta) and p(theta)/p1 along a simple wave, orders
     /// 0..=n-1, by power-series arithmetic on `beta' = -(g + h1 beta^2 + h0 / beta^2)` and
     /// `(ln p)' = g (beta + 1 / beta)`, h0 = (g+1)/2, h1 = (g-1)/2.
-    fn simple_wave_series<const N: usize>(beta1: f64, gamma: f64) -> ([f64; N], [f64; N]) {
-        let (h0, h1) = (0.5 * (gamma + 1.0), 0.5 * (gamma - 1.0));
+    fn simple_wave_series<const N: usize>(beta1: f64, gas: &TurnGas) -> ([f64; N], [f64; N]) {
+        let (gamma, h0, h1) = (gas.gamma, gas.h0, gas.h1);
         let mut b = [0.0; N]; // beta
         let mut r = [0.0; N]; // 1 / beta
         let mut p = [0.0; N]; // p / p1
@@ -285,7 +344,7 @@ impl SmallTurn {
 
     /// The expansion by the series with N coefficients (order N - 1).
     fn expansion_of<const N: usize>(&self) -> Turned {
-        let (b, p) = Self::simple_wave_series::<N>(self.beta, self.gamma);
+        let (b, p) = Self::simple_wave_series::<N>(self.beta, &self.gas);
         let horner = |c: &[f64]| c.iter().rev().fold(0.0, |acc, &ck| acc * self.theta + ck);
         let beta2 = horner(&b);
         Turned {
@@ -300,23 +359,21 @@ impl SmallTurn {
     /// `G(w) = tan(theta)` from its third-order series (coefficients from reverting G, NACA 1135
     /// eq. 139). `None` if Newton does not settle (the caller then uses the exact solver).
     fn shock(&self) -> Option<Turned> {
-        let (g, u, b) = (self.gamma, self.u, self.beta);
-        let (gp1, b2) = (g + 1.0, b * b);
+        let gas = &self.gas;
+        let (u, b) = (self.u, self.beta);
+        let (gp1, b2) = (gas.gp1, b * b);
         let th = self.theta;
         // The series coefficients of NACA 1135 eq. 139 reverted, over powers of 1/beta^2.
         let ib = 1.0 / b;
         let ib2 = ib * ib;
         let w1 = 0.5 * u * gp1 * ib;
-        let w2 = 0.125 * u * gp1 * (gp1 + (2.0 * (g - 1.0) + gp1 * ib2) * ib2);
+        let w2 = 0.125 * u * gp1 * (gp1 + (gas.two_gm1 + gp1 * ib2) * ib2);
+        let c = &gas.w3;
         let w3 = u
             * gp1
             * ib
             * (1.0 / 192.0)
-            * (3.0 * gp1 * gp1 * b2
-                + (24.0 * g * g - 24.0 * g - 16.0)
-                + ((54.0 * g * g - 36.0 * g + 6.0)
-                    + ((48.0 * g * g + 24.0 * g - 24.0) + 15.0 * gp1 * gp1 * ib2) * ib2)
-                    * ib2);
+            * (c[0] * b2 + c[1] + (c[2] + (c[3] + c[4] * ib2) * ib2) * ib2);
         let mut w = th * (w1 + th * (w2 + th * w3));
         let t = tan_small(th);
         let t2 = t * t;
@@ -342,12 +399,12 @@ impl SmallTurn {
         // eqs. 128-130), T2/T1 = den / num their quotient. The divisions by constants of gamma
         // do not wait for w, and X2 takes one division of its own instead of one after T2/T1:
         // a single division lies between w and the next turn's beta.
-        let p2_p1 = 1.0 + w * (2.0 * g / gp1);
-        let (num, den) = (gp1 * (1.0 + w), p2_p1 * (gp1 + (g - 1.0) * w));
+        let p2_p1 = 1.0 + w * gas.p_per_w;
+        let (num, den) = (gp1 * (1.0 + w), p2_p1 * (gp1 + gas.gm1 * w));
         let t2_t1 = den / num;
         // Total temperature is conserved: X2 = X1 T1/T2, M2^2 = 2 (X2 - 1) / (g - 1).
         let x2 = self.x_of(b) * num / den;
-        let u2 = (x2 - 1.0) * (2.0 / (g - 1.0));
+        let u2 = (x2 - 1.0) * gas.u_per_x;
         Some(Turned {
             p2_p1,
             t2_t1,
@@ -385,7 +442,7 @@ mod tests {
         for &g in &GAMMAS {
             for m in machs(3000) {
                 let b = (m * m - 1.0_f64).sqrt();
-                let (bs, ps) = SmallTurn::simple_wave_series::<{ ORDER + 2 }>(b, g);
+                let (bs, ps) = SmallTurn::simple_wave_series::<{ ORDER + 2 }>(b, &TurnGas::new(g));
                 let f = f_of(b);
                 for n in 2..=ORDER {
                     let fn1 = f.powi(n as i32 + 1);
@@ -425,7 +482,7 @@ mod tests {
     fn analytic_series_starts_as_busemann() {
         let (g, m) = (1.4, 8.0_f64);
         let (u, b) = (m * m, (m * m - 1.0_f64).sqrt());
-        let (_, p) = SmallTurn::simple_wave_series::<3>(b, g);
+        let (_, p) = SmallTurn::simple_wave_series::<3>(b, &TurnGas::new(g));
         let c1 = g * u / b;
         let c2 = g * u * ((g + 1.0) * u * u - 4.0 * b * b) / (4.0 * b.powi(4));
         assert!((p[1] / c1 - 1.0).abs() < 1e-14 && (p[2] / c2 - 1.0).abs() < 1e-14);
@@ -475,7 +532,7 @@ mod tests {
         let turn = SmallTurn {
             theta,
             eps,
-            gamma,
+            gas: TurnGas::new(gamma),
             u: m * m,
             beta,
         };
