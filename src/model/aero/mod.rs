@@ -426,16 +426,14 @@ impl Aero {
     }
 
     /// The fixed stations (m) at which every evaluation reads the beam: the panels'
-    /// mid-stations, the Gauss points of their loads in the generalized forces, the cowl lip
-    /// and the control-surface hinges (for [`crate::model::structure::Structure::tabulate_stations`]).
+    /// mid-stations, the cowl lip and the control-surface hinges (for
+    /// [`crate::model::structure::Structure::tabulate_stations`]; the panels' loads reach the
+    /// modes through [`Aero::panel_load_layout`]).
     pub fn beam_stations(&self) -> Vec<f64> {
         let g = &self.geometry;
         let mut s = vec![g.forebody_m, g.elevator.hinge_s_m];
         s.extend(g.canard.map(|c| c.hinge_s_m));
-        for &StationInterval { s0, s1, sm, .. } in &self.stations {
-            s.push(sm);
-            s.extend(crate::model::structure::gauss_stations(sm, s1 - s0));
-        }
+        s.extend_from_slice(&self.mid_stations);
         s
     }
 

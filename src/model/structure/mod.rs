@@ -351,10 +351,9 @@ mod tests {
         }
     }
 
-    /// `at_each` gives `at`'s numbers to the bit for any list of stations: the panel
-    /// mid-stations of a table laid out as the aerodynamics lays it (mid-station and its two
-    /// Gauss points per interval, a lip and a hinge among them), a prefix of them, a list out
-    /// of order, stations off the table, repeats and the ends.
+    /// `at_each` gives `at`'s numbers to the bit for any list of stations: the mid-stations of
+    /// a table with two more stations in every interval and a lip and a hinge among them, a
+    /// prefix of them, a list out of order, stations off the table, repeats and the ends.
     #[test]
     fn analytic_at_each_equals_at_for_any_station_list() {
         let plain = Structure::default_vehicle().expect("config");

@@ -586,8 +586,8 @@ impl Modes {
 
     /// Index of `s_m` among the tabulated stations (exact match), if it is one. `hint` is where
     /// the previous look-up ended: readers go aft, so the station is usually there or within
-    /// the next five (a panel's mid-station and its two Gauss points interleave, with the lip
-    /// and the hinges among them); the hint is moved to the match.
+    /// the next five (the panels' mid-stations follow one another, with the lip, the hinges
+    /// and the engine's stations among them); the hint is moved to the match.
     #[inline]
     fn station(&self, s_m: f64, hint: &Cell<usize>) -> Option<usize> {
         let h = hint.get();
@@ -863,12 +863,7 @@ impl ModalDeformation<'_> {
         let (table, count) = (&modes.stations_m, modes.count());
         let mut k = 0;
         for &s in stations_m {
-            // The aerodynamics reads the panels' mid-stations, each three entries after the one
-            // before (its Gauss points between) unless the lip or a hinge lies between: that
-            // entry first (a predictable test), the walk otherwise.
-            if table.get(k + 3) == Some(&s) {
-                k += 3;
-            }
+            // the stations go aft as the aerodynamics reads them: a short walk from the last
             while k < table.len() && table[k] < s {
                 k += 1;
             }
