@@ -587,10 +587,9 @@ impl Aero {
         out.edges.clear();
         let (fs, gamma) = (inp.freestream, self.options.gamma);
         let record = &out.forebody_march;
-        if recorded
-            && record.start == Some((fs, gamma))
-            && record.beam.len() == self.mid_stations.len()
-        {
+        // the record was marched in this freestream
+        let recorded_here = record.start == Some((fs, gamma));
+        if recorded && recorded_here && record.beam.len() == self.mid_stations.len() {
             out.beam.clone_from(&record.beam);
         } else {
             beam_at_each(inp.deformation, &self.mid_stations, &mut out.beam)?;
@@ -600,8 +599,8 @@ impl Aero {
             upper: Marcher::new(fs, gamma, R_AIR),
             lower: Marcher::new(fs, gamma, R_AIR),
             prev_part: LowerPart::Forebody,
-            reuse: out.forebody_march.start == Some((fs, gamma)),
-            reuse_upper: out.forebody_march.start == Some((fs, gamma)),
+            reuse: recorded_here,
+            reuse_upper: recorded_here,
             local: LocalStreams::default(),
             sums: Sums::default(),
             means: Means::default(),

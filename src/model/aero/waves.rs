@@ -10,9 +10,8 @@ use crate::model::gas::turning;
 pub struct Marcher {
     pub state: FlowState,
     pub theta_rad: f64,
-    gamma: f64,
     r_gas: f64,
-    /// The constants of `gamma` that the turns read.
+    /// gamma and the constants of it that the turns read.
     gas: turning::TurnGas,
     /// `sqrt(M^2 - 1)` of `state` as the last turn gave it ([`turning::Turned::beta2`]): the
     /// next turn starts from it, so that no square root of the Mach number lies on the chain
@@ -31,7 +30,6 @@ impl Marcher {
         Marcher {
             state,
             theta_rad,
-            gamma,
             r_gas,
             gas: turning::TurnGas::new(gamma),
             beta: turning::beta_of(state.mach),
@@ -62,7 +60,7 @@ impl Marcher {
         let s = self.state;
         let turned = turning::turn_from(s.mach, self.beta, d, &self.gas)?;
         let (p, t, m) = (s.p_pa * turned.p2_p1, s.t_k * turned.t2_t1, turned.m2);
-        self.state = FlowState::from_p_t_mach(p, t, m, self.gamma, self.r_gas);
+        self.state = FlowState::from_p_t_mach(p, t, m, self.gas.gamma(), self.r_gas);
         self.theta_rad = theta_rad;
         self.beta = turned.beta2;
         Ok(())

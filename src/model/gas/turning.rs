@@ -147,15 +147,15 @@ pub struct TurnGas {
 impl TurnGas {
     pub fn new(gamma: f64) -> TurnGas {
         let g = gamma;
-        let gp1 = g + 1.0;
+        let (gp1, gm1) = (g + 1.0, g - 1.0);
         TurnGas {
             gamma,
-            in_band: gamma >= SERIES_GAMMA.0 && gamma <= SERIES_GAMMA.1,
-            h0: 0.5 * (gamma + 1.0),
-            h1: 0.5 * (gamma - 1.0),
+            in_band: g >= SERIES_GAMMA.0 && g <= SERIES_GAMMA.1,
+            h0: 0.5 * gp1,
+            h1: 0.5 * gm1,
             gp1,
-            gm1: g - 1.0,
-            two_gm1: 2.0 * (g - 1.0),
+            gm1,
+            two_gm1: 2.0 * gm1,
             w3: [
                 3.0 * gp1 * gp1,
                 24.0 * g * g - 24.0 * g - 16.0,
@@ -164,7 +164,7 @@ impl TurnGas {
                 15.0 * gp1 * gp1,
             ],
             p_per_w: 2.0 * g / gp1,
-            u_per_x: 2.0 / (g - 1.0),
+            u_per_x: 2.0 / gm1,
         }
     }
 
