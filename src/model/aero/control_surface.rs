@@ -80,10 +80,9 @@ impl Aero {
     }
 
     /// The plate deflected by `delta` (trailing edge down) plus the beam slope at the hinge
-    /// (`beam`: the beam there), its
-    /// lower face reached by `lower` and its upper face by `upper` (each in its face's
-    /// convention); `runs` are its panels' [`run_factors`]. Returns the z-force on the plate
-    /// (N/m, down).
+    /// (`beam`: the beam there), its lower face reached by `lower` and its upper face by
+    /// `upper` (each in its face's convention); `runs` are its panels' [`run_factors`].
+    /// Returns the z-force on the plate (N/m, down).
     #[allow(clippy::too_many_arguments)]
     pub(super) fn plate(
         &self,
