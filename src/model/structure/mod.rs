@@ -21,7 +21,7 @@ pub use config::ResolvePolicy;
 pub use distribution::{Block, LineTable, MassLayout};
 pub use mass_properties::MassProperties;
 pub use material::{ModulusCurve, TemperatureProfile};
-pub use modes::{gauss_stations, ModalDeformation, ModeWork, Modes};
+pub use modes::{ModalDeformation, ModeWork, Modes};
 
 use crate::model::error::{ModelError, ModelResult};
 use basis::Basis;
@@ -363,7 +363,7 @@ mod tests {
         let mut table = vec![13.1, 21.4];
         for (m, w) in mids.iter().zip(breaks.windows(2)) {
             table.push(*m);
-            table.extend(gauss_stations(*m, w[1] - w[0]));
+            table.extend(modes::gauss_stations(*m, w[1] - w[0]));
         }
         tabulating.tabulate_stations(&table);
         let t = TemperatureProfile::uniform(293.15);

@@ -464,7 +464,7 @@ fn add_weighted<const N: usize>(out: &mut [f64], panels: &[(f64, f64, f64)], wei
 
 /// The two Gauss-Legendre points (+-1/sqrt(3) of the half-length) of the interval of length
 /// `len` about `centre` (m), at which [`Modes::generalized_forces`] integrates a panel's load.
-pub fn gauss_stations(centre: f64, len: f64) -> [f64; 2] {
+pub(super) fn gauss_stations(centre: f64, len: f64) -> [f64; 2] {
     let offset = 0.5 / 3f64.sqrt();
     [centre - offset * len, centre + offset * len]
 }
@@ -551,10 +551,17 @@ impl Modes {
         let mut weights = std::mem::take(&mut self.panel_weights);
         weights.clear();
         for &(centre, len) in &self.panels {
-            let at = gauss_stations(centre, len).map(|g| self.located(g).0);
+            let at = self.gauss_points(centre, len);
             weights.extend((0..self.count()).map(|i| self.panel_weight(i, &at, len)));
         }
         self.panel_weights = weights;
+    }
+
+    /// The [`gauss_stations`] of the panel of length `len` about `centre` (m), located on the
+    /// grid for [`Modes::panel_weight`].
+    #[inline]
+    fn gauss_points(&self, centre: f64, len: f64) -> [Located; 2] {
+        gauss_stations(centre, len).map(|g| self.located(g).0)
     }
 
     /// The generalized force on mode `i` of a unit line load (N/m) over a panel of length `len`
@@ -701,7 +708,7 @@ impl Modes {
             },
             None => {
                 for &(centre, len, f) in panels {
-                    let at = gauss_stations(centre, len).map(|g| self.located(g).0);
+                    let at = self.gauss_points(centre, len);
                     for (i, o) in out.iter_mut().enumerate() {
                         *o += f * self.panel_weight(i, &at, len);
                     }
