@@ -2,7 +2,8 @@
 HypersonicAutopilot closing the pitch, altitude and airspeed loops, commanded to climb 100 ft.
 
 * dist/HypersonicClosedLoop.ssp: SSP 1.0 (SystemStructure.ssd with the components, their
-  connectors, the connections and the parameter values; the two FMUs under resources/);
+  connectors, the connections and the parameter values; the two FMUs under resources/), with
+  OpenModelica's vendor annotation naming the system's master (see `omsimulator_annotation`);
 * dist/OspSystemStructure.xml: the OSP system structure libcosim reads, beside the two FMUs.
 
 The autopilot's reference values are the vehicle's trim at its default condition, read from the
@@ -66,6 +67,33 @@ def connections():
     return [("vehicle", n, "autopilot", n) for n in MEASURED] + [("autopilot", n, "vehicle", n) for n in CONTROLS]
 
 
+#: The XML namespace of OMSimulator's vendor annotations (the one its own SSP export declares).
+OMS_NAMESPACE = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
+#: OMSimulator's fixed-step master of a weakly coupled (co-simulation) system.
+OMS_MASTER = "oms-ma"
+#: The relative tolerance OMSimulator writes beside its master (unused by a fixed-step master).
+OMS_TOLERANCE = 1e-4
+
+
+def omsimulator_annotation() -> str:
+    """The system's `ssd:Annotations`: OMSimulator takes a system's type (weakly coupled, so an
+    FMI co-simulation master) and its step only from its own vendor annotation
+    (`ssc:Annotation type="org.openmodelica"`, `oms:SimulationInformation`,
+    `oms:FixedStepMaster`), and refuses a system without it. SSP 1.0 carries a tool's own
+    information this way (Modelica Association, "System Structure and Parameterization",
+    version 1.0, 2019); other tools skip it."""
+    return f"""    <ssd:Annotations>
+      <ssc:Annotation type="org.openmodelica">
+        <oms:Annotations>
+          <oms:SimulationInformation>
+            <oms:FixedStepMaster description="{OMS_MASTER}" stepSize="{STEP_S!r}" relativeTolerance="{OMS_TOLERANCE!r}"/>
+          </oms:SimulationInformation>
+        </oms:Annotations>
+      </ssc:Annotation>
+    </ssd:Annotations>
+"""
+
+
 def _value(v) -> str:
     return ("true" if v else "false") if isinstance(v, bool) else repr(float(v))
 
@@ -112,13 +140,13 @@ def ssd(trim: dict) -> str:
         for a, x, b, y in connections()
     )
     return f"""<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="HypersonicClosedLoop">
+<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" xmlns:oms="{OMS_NAMESPACE}" version="1.0" name="HypersonicClosedLoop">
   <ssd:System name="ClosedLoop" description={quoteattr("HypersonicVehicle (sas_enabled = false) under HypersonicAutopilot: a 100 ft climb command at Mach 8, 85 000 ft")}>
     <ssd:Elements>
 {"".join(elements)}    </ssd:Elements>
     <ssd:Connections>
 {conns}    </ssd:Connections>
-  </ssd:System>
+{omsimulator_annotation()}  </ssd:System>
   <ssd:DefaultExperiment startTime="0.0" stopTime="{STOP_S}"/>
 </ssd:SystemStructureDescription>
 """

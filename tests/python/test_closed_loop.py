@@ -124,3 +124,27 @@ def test_autopilot_state_round_trips_through_serialization():
         assert after["altitude_error_integral"] == 10.0 * 1.0  # the 10 m band for 1 s
     finally:
         a.free()
+
+
+def test_ssp_names_its_master_for_omsimulator():
+    """OMSimulator takes the system's type and step only from its vendor annotation
+    (OMSimulatorLib, Model::getSystemType and SystemWC::importFromSSD_SimulationInformation): the
+    shipped SSD carries it as the system's last child, with the step the FMUs are run at."""
+    import xml.etree.ElementTree as ET
+    import zipfile
+
+    with zipfile.ZipFile(cl.SSP) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    ns = {
+        "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+        "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+        "oms": cl.system.OMS_NAMESPACE,
+    }
+    sys_node = root.find("ssd:System", ns)
+    last = list(sys_node)[-1]
+    assert last.tag == f"{{{ns['ssd']}}}Annotations"
+    ann = last.find("ssc:Annotation", ns)
+    assert ann.get("type") == "org.openmodelica"
+    master = ann.find("oms:Annotations/oms:SimulationInformation/oms:FixedStepMaster", ns)
+    assert master.get("description") == "oms-ma"
+    assert float(master.get("stepSize")) == STEP
