@@ -13,6 +13,9 @@
 //! * generates the model's plain records `records.rs` (`Scenario`, `Inputs`, `Outputs`,
 //!   `Tunables`, documented from each variable's description and unit, and `default_scenario()`)
 //!   into OUT_DIR, so nothing in `src/` restates the XML by hand;
+//! * generates the FMI 3.0 face from the same XML (`fmi_vars::fmi3`): the FMI 3.0 value-reference
+//!   table `fmi3_variables.rs` of `src/fmi3` and the FMI 3.0 `fmi3_modelDescription.xml` that
+//!   packaging ships in the FMI 3.0 FMU, so both standards have one declaration;
 //! * generates the C header of the exported functions with cbindgen into OUT_DIR (a test checks
 //!   the committed `include/HypersonicVehicle.h` against it).
 //!
@@ -40,8 +43,16 @@ fn main() {
     let defaults = scenario_defaults(&xml).unwrap_or_else(|e| panic!("modelDescription.xml: {e}"));
     let records = generate_records(&xml).unwrap_or_else(|e| panic!("modelDescription.xml: {e}"));
     std::fs::write(out_dir.join("records.rs"), records + &defaults).unwrap();
+    let (table3, xml3) = fmi_vars::fmi3::generate(&xml, FMI3_GENERATION_TOOL)
+        .unwrap_or_else(|e| panic!("modelDescription.xml, FMI 3.0 face: {e}"));
+    std::fs::write(out_dir.join("fmi3_variables.rs"), table3).unwrap();
+    std::fs::write(out_dir.join("fmi3_modelDescription.xml"), xml3).unwrap();
     generate_header(&manifest, &out_dir);
 }
+
+/// The `generationTool` of the FMI 3.0 description.
+const FMI3_GENERATION_TOOL: &str =
+    "HypersonicVehicle build.rs (fmi_vars::fmi3) from the FMI 2.0 modelDescription.xml";
 
 /// SHA-256 of the XML with the guid attribute emptied, formatted as {8-4-4-4-12}.
 fn derived_guid(xml: &str) -> String {

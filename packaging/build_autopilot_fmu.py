@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Builds dist/HypersonicAutopilot.fmu (the workspace member crates/hypersonic_autopilot: the
 vehicle's SAS/autopilot law as a controller FMU) for linux64 and, with the mingw tool chain, win64,
-the same way packaging/build_fmu.py builds the vehicle; then the closed-loop system descriptions
+the same way packaging/build_fmu.py builds the vehicle, and its FMI 3.0 FMU
+dist/fmi3/HypersonicAutopilot.fmu (packaging/fmi3_package.py); then the closed-loop system descriptions
 (packaging/system_descriptions.py): dist/HypersonicClosedLoop.ssp and dist/OspSystemStructure.xml.
 
     python packaging/build_autopilot_fmu.py [--require-win64]
@@ -12,9 +13,9 @@ autopilot reference values are the vehicle's trim, read from that FMU.
 
 import argparse
 import sys
-import zipfile
 
 import build_fmu
+import fmi3_package
 import system_descriptions
 
 MODEL = "HypersonicAutopilot"
@@ -33,16 +34,10 @@ def main() -> int:
     builds = build_fmu.platforms(MODEL, "hypersonic_autopilot")
     binaries = build_fmu.built_binaries(args.require_win64, builds, build_fmu.DIST / "debug-autopilot")
     build_fmu.DIST.mkdir(exist_ok=True)
-    tmp = FMU.with_suffix(".tmp")
-    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
-        entries = {"modelDescription.xml": (CRATE / "modelDescription.xml").read_bytes(), **binaries}
-        for name, data in entries.items():
-            info = zipfile.ZipInfo(name, date_time=(2026, 1, 1, 0, 0, 0))
-            info.compress_type = zipfile.ZIP_DEFLATED
-            info.external_attr = (0o755 if name.startswith("binaries/") else 0o644) << 16
-            z.writestr(info, data)
-    tmp.replace(FMU)
+    entries = {"modelDescription.xml": (CRATE / "modelDescription.xml").read_bytes(), **binaries}
+    build_fmu.write_zip(FMU, entries)
     print(FMU)
+    print(fmi3_package.write(MODEL, "hypersonic_autopilot", entries, build_fmu.write_zip))
     for path in system_descriptions.write_all(build_fmu.DIST / "HypersonicVehicle.fmu", FMU):
         print(path)
     return 0

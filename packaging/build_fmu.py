@@ -4,7 +4,8 @@ for win64, both stripped, modelDescription.xml, the vehicle configuration and th
 documentation/ (built by scripts/docs_build.py; documentation/index.html is its entry page); then
 simulates the default experiment with fmpy to produce the reference results
 that ship inside the FMU (documentation/crosscheck/) and beside it in the FMI cross-check layout
-(dist/crosscheck/). The debug info of each library stays beside the FMU, in
+(dist/crosscheck/); and the FMI 3.0 FMU of the same library, dist/fmi3/HypersonicVehicle.fmu
+(packaging/fmi3_package.py). The debug info of each library stays beside the FMU, in
 dist/debug/<platform>/ (linked from the stripped library by .gnu_debuglink).
 
     python packaging/build_fmu.py [--no-reference] [--require-win64]
@@ -21,6 +22,8 @@ import subprocess
 import sys
 import tempfile
 import zipfile
+
+import fmi3_package
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 DIST = ROOT / "dist"
@@ -93,7 +96,21 @@ def documentation_files() -> dict:
         }
 
 
-def build_zip(binaries: dict, extra: dict) -> None:
+def write_zip(fmu: pathlib.Path, entries: dict) -> None:
+    """An FMU archive of `entries` (zip name -> bytes), fixed dates, binaries executable."""
+    tmp = fmu.with_suffix(".tmp")
+    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+        for name, data in entries.items():
+            info = zipfile.ZipInfo(name, date_time=(2026, 1, 1, 0, 0, 0))
+            info.compress_type = zipfile.ZIP_DEFLATED
+            executable = name.startswith("binaries/")
+            info.external_attr = (0o755 if executable else 0o644) << 16
+            z.writestr(info, data)
+    tmp.replace(fmu)
+
+
+def build_zip(binaries: dict, extra: dict) -> dict:
+    """Writes dist/HypersonicVehicle.fmu; returns its entries."""
     DIST.mkdir(exist_ok=True)
     entries = {
         "modelDescription.xml": (ROOT / "modelDescription.xml").read_bytes(),
@@ -105,15 +122,8 @@ def build_zip(binaries: dict, extra: dict) -> None:
         if f.is_file():
             entries["resources/" + f.relative_to(ROOT / "resources").as_posix()] = f.read_bytes()
     entries.update(extra)
-    tmp = FMU.with_suffix(".tmp")
-    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
-        for name, data in entries.items():
-            info = zipfile.ZipInfo(name, date_time=(2026, 1, 1, 0, 0, 0))
-            info.compress_type = zipfile.ZIP_DEFLATED
-            executable = name.startswith("binaries/")
-            info.external_attr = (0o755 if executable else 0o644) << 16
-            z.writestr(info, data)
-    tmp.replace(FMU)
+    write_zip(FMU, entries)
+    return entries
 
 
 #: Communication step of the shipped reference results (s): the default experiment's own;
@@ -202,11 +212,12 @@ def main() -> int:
     args = ap.parse_args()
     binaries = built_binaries(args.require_win64)
     docs = documentation_files()
-    build_zip(binaries, {"documentation": docs})
+    entries = build_zip(binaries, {"documentation": docs})
     if not args.no_reference:
-        build_zip(binaries, {"documentation": docs, **reference_files()})
+        entries = build_zip(binaries, {"documentation": docs, **reference_files()})
         shutil.copy(FMU, DIST / "crosscheck" / FMU.name)
     print(FMU)
+    print(fmi3_package.write(MODEL, "hypersonic_vehicle", entries, write_zip))
     return 0
 
 

@@ -33,36 +33,55 @@ VEHICLE = DIST / "HypersonicVehicle.fmu"
 AUTOPILOT = DIST / "HypersonicAutopilot.fmu"
 SSP = DIST / "HypersonicClosedLoop.ssp"
 OSP = DIST / "OspSystemStructure.xml"
+#: The FMI 3.0 FMUs of the same libraries (packaging/fmi3_package.py).
+VEHICLE3 = DIST / "fmi3" / "HypersonicVehicle.fmu"
+AUTOPILOT3 = DIST / "fmi3" / "HypersonicAutopilot.fmu"
 #: The vehicle's default trim_altitude (85 000 ft), from which the altitude changes are counted.
 TRIM_ALTITUDE_M = 25908.0
 
 
 class Slave:
-    """One FMU through fmpy's FMU2Slave, variables by name."""
+    """One FMU through fmpy's FMU2Slave, or FMU3Slave for an FMI 3.0 FMU, variables by name."""
 
     def __init__(self, fmu, name):
         from fmpy import extract, read_model_description
         from fmpy.fmi2 import FMU2Slave
+        from fmpy.fmi3 import FMU3Slave
 
         md = read_model_description(str(fmu))
+        self.fmi3 = md.fmiVersion.startswith("3")
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.dir = extract(str(fmu))
-        self.fmu = FMU2Slave(
+        self.fmu = (FMU3Slave if self.fmi3 else FMU2Slave)(
             guid=md.guid, unzipDirectory=self.dir, instanceName=name, modelIdentifier=md.coSimulation.modelIdentifier
         )
         self.fmu.instantiate()
-        self.fmu.setupExperiment(startTime=0.0)
+        if not self.fmi3:
+            self.fmu.setupExperiment(startTime=0.0)
+
+    def initialize(self):
+        """Initialization from t = 0 (FMI 3.0 takes the start time on entering it)."""
+        if self.fmi3:
+            self.fmu.enterInitializationMode(startTime=0.0)
+        else:
+            self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+
+    def step(self, t, h):
+        self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
 
     def set(self, values: dict):
         reals = {k: v for k, v in values.items() if not isinstance(v, bool)}
         bools = {k: v for k, v in values.items() if isinstance(v, bool)}
+        set_real = self.fmu.setFloat64 if self.fmi3 else self.fmu.setReal
         if reals:
-            self.fmu.setReal([self.vr[k] for k in reals], list(reals.values()))
+            set_real([self.vr[k] for k in reals], list(reals.values()))
         if bools:
             self.fmu.setBoolean([self.vr[k] for k in bools], list(bools.values()))
 
     def get(self, names):
-        return dict(zip(names, self.fmu.getReal([self.vr[n] for n in names])))
+        get_real = self.fmu.getFloat64 if self.fmi3 else self.fmu.getReal
+        return dict(zip(names, get_real([self.vr[n] for n in names])))
 
     def free(self):
         self.fmu.terminate()
@@ -78,26 +97,25 @@ def settings(component: str) -> dict:
 def builtin(seconds, step):
     """The vehicle alone, its built-in autopilot on, the climb commanded by its input."""
     v = Slave(VEHICLE, "vehicle")
-    v.fmu.enterInitializationMode()
-    v.fmu.exitInitializationMode()
+    v.initialize()
     v.set({"command_delta_altitude": system.CLIMB_M})
     rows = [(0.0, *v.get(["altitude", "mach"]).values())]
     n = int(round(seconds / step))
     for k in range(n):
-        v.fmu.doStep(currentCommunicationPoint=k * step, communicationStepSize=step)
+        v.step(k * step, step)
         rows.append(((k + 1) * step, *v.get(["altitude", "mach"]).values()))
     v.free()
     return _result(rows)
 
 
-def fmpy_loop(seconds, step):
-    """A Jacobi master written on fmpy: read every output, write every input, step both."""
-    v, a = Slave(VEHICLE, "vehicle"), Slave(AUTOPILOT, "autopilot")
+def fmpy_loop(seconds, step, vehicle=VEHICLE, autopilot=AUTOPILOT):
+    """A Jacobi master written on fmpy: read every output, write every input, step both (the
+    FMI 2.0 FMUs, or the FMI 3.0 ones, `VEHICLE3` and `AUTOPILOT3`)."""
+    v, a = Slave(vehicle, "vehicle"), Slave(autopilot, "autopilot")
     v.set(settings("vehicle"))
     a.set(settings("autopilot"))
     for s in (v, a):
-        s.fmu.enterInitializationMode()
-        s.fmu.exitInitializationMode()
+        s.initialize()
     y = v.get(system.MEASURED + ["mach"])
     rows = [(0.0, y["altitude"], y["mach"])]
     n = int(round(seconds / step))
@@ -105,7 +123,7 @@ def fmpy_loop(seconds, step):
         a.set({m: y[m] for m in system.MEASURED})
         v.set(a.get(system.CONTROLS))
         for s in (v, a):
-            s.fmu.doStep(currentCommunicationPoint=k * step, communicationStepSize=step)
+            s.step(k * step, step)
         y = v.get(system.MEASURED + ["mach"])
         rows.append(((k + 1) * step, y["altitude"], y["mach"]))
     v.free()

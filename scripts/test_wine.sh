@@ -5,18 +5,21 @@
 #      importers pass (file:///Z:/..., file:/Z:/..., file://localhost/Z:/...), percent-encoded;
 #   2. a short scenario (tests/wine/scenario.c) run by the FMU's linux64 .so natively and by its
 #      win64 .dll under wine, compared to 1e-9 relative (tests/wine/compare_traces.py);
-#   3. the Rust FMI API tests (tests/fmi_api.rs) cross-compiled for x86_64-pc-windows-gnu and run
-#      by cargo through wine.
+#   3. the Rust FMI API tests (tests/fmi_api.rs, tests/fmi3_api.rs) cross-compiled for
+#      x86_64-pc-windows-gnu and run by cargo through wine;
+#   4. the FMI 3.0 C importer tests/c/fmi3_loader.c on the HypersonicVehicle.dll of the FMI 3.0
+#      FMU (dist/fmi3/HypersonicVehicle.fmu, or the second argument).
 # Wine 8.0 (Debian 12) lacks bcryptprimitives.dll, which Rust's std imports (Windows 10 and later
 # have it): a stub built here from tests/wine/bcryptprimitives.c is put on the wine processes' DLL
 # search path. It is test infrastructure only and never enters the FMU.
 #
-#   scripts/test_wine.sh [path/to/HypersonicVehicle.fmu]     (default dist/HypersonicVehicle.fmu)
+#   scripts/test_wine.sh [path/to/HypersonicVehicle.fmu [path/to/fmi3/HypersonicVehicle.fmu]]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 target=x86_64-pc-windows-gnu
 fmu=$(realpath "${1:-dist/HypersonicVehicle.fmu}")
+fmu3=$(realpath "${2:-dist/fmi3/HypersonicVehicle.fmu}")
 py=.venv/bin/python
 [ -x "$py" ] || py=python3
 
@@ -28,6 +31,7 @@ wineserver=$(command -v wineserver || echo /usr/lib/wine/wineserver64)
 mingw=x86_64-w64-mingw32-gcc
 command -v "$mingw" >/dev/null || die "$mingw not found (Debian package gcc-mingw-w64-x86-64)"
 [ -f "$fmu" ] || die "$fmu not found: run packaging/build_fmu.py first"
+[ -f "$fmu3" ] || die "$fmu3 not found: run packaging/build_fmu.py first"
 
 work=$(mktemp -d /tmp/hv-wine.XXXXXX)
 export WINEPREFIX="$work/prefix" WINEDEBUG=-all
@@ -54,6 +58,7 @@ cflags=(-std=c11 -Wall -Wextra -Werror -pedantic -O2 -I include)
   tests/wine/bcryptprimitives.c -ladvapi32
 "$mingw" "${cflags[@]}" -I tests/wine tests/c/loader.c -o "$work/bin/loader.exe"
 "$mingw" "${cflags[@]}" -I tests/wine tests/wine/scenario.c -o "$work/bin/scenario.exe"
+"$mingw" "${cflags[@]}" -I tests/wine tests/c/fmi3_loader.c -o "$work/bin/fmi3_loader.exe"
 cc "${cflags[@]}" tests/wine/scenario.c -ldl -lm -o "$work/bin/scenario"
 export WINEPATH
 WINEPATH=$(winpath "$work/stub")
@@ -85,5 +90,16 @@ linux_uri="file://${unpacked// /%20}/resources"
 "$py" tests/wine/compare_traces.py compare "$unpacked/modelDescription.xml" "$work/linux.txt" "$work/wine.txt"
 
 stage "the Rust FMI API tests cross-compiled for $target, run by wine"
-CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUNNER="$wine" cargo test --release --target "$target" --test fmi_api
+CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUNNER="$wine" cargo test --release --target "$target" --test fmi_api --test fmi3_api
+
+stage "the FMI 3.0 C loader on the win64 DLL of the FMI 3.0 FMU"
+unpacked3="$work/fmu3 dir"
+mkdir -p "$unpacked3"
+"$py" -m zipfile -e "$fmu3" "$unpacked3"
+dll3="$unpacked3/binaries/x86_64-windows/HypersonicVehicle.dll"
+[ -f "$dll3" ] || die "the FMI 3.0 FMU has no binaries/x86_64-windows/HypersonicVehicle.dll"
+out=$("$wine" "$work/bin/fmi3_loader.exe" "$(winpath "$dll3")" "$(winpath "$unpacked3/resources")\\" "$guid" "$vr_altitude" 2>&1) \
+  || { echo "$out"; die "the FMI 3.0 loader failed"; }
+grep -q "fmi3 loader: OK" <<<"$out" || { echo "$out"; die "the FMI 3.0 loader not OK"; }
+echo "$(grep 'resolved' <<<"$out" | tr -d '\r'); $(grep 'altitude' <<<"$out" | tr -d '\r')"
 stage "done"

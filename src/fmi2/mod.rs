@@ -6,7 +6,7 @@
 
 mod config_source;
 mod directional;
-mod instance;
+pub(crate) mod instance;
 mod state_io;
 pub(crate) mod variables;
 

@@ -1,3 +1,4 @@
 //! Helpers shared by the integration tests (and, through `#[path]`, by the benchmarks).
 pub mod fmu;
+pub mod fmu3;
 pub mod published;

@@ -24,29 +24,29 @@ use libc::size_t;
 /// FMI 2.0 arguments (see the module).
 pub unsafe fn set_debug_logging<M: Model>(
     c: fmi2Component,
-    logging_on: fmi2Boolean,
+    func: &str,
+    logging_on: bool,
     n_categories: size_t,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetDebugLogging";
     guard(
         c,
-        F,
+        func,
         allowed::SET_DEBUG_LOGGING,
         |inst: &mut Instance<M>| {
             // SAFETY: FMI 2.0: the importer passes arrays of the stated length, or NULL (checked).
             let Some(cats) = (unsafe { slice(categories, n_categories) }) else {
-                return null_arg(inst, F, "categories");
+                return null_arg(inst, func, "categories");
             };
             let mut names = Vec::with_capacity(cats.len());
             for &p in cats {
                 // SAFETY: FMI 2.0: strings are NUL-terminated or NULL (checked).
                 match unsafe { text(p) } {
                     Some(s) => names.push(s.to_string()),
-                    None => return null_arg(inst, F, "a category name"),
+                    None => return null_arg(inst, func, "a category name"),
                 }
             }
-            inst.set_debug_logging(logging_on != fmi2False, &names)
+            inst.set_debug_logging(logging_on, &names)
         },
     )
 }
@@ -305,47 +305,51 @@ pub unsafe fn set_string<M: Model>(
 ///
 /// # Safety
 /// FMI 2.0 arguments (see the module).
-pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    guard(
-        c,
-        "fmi2GetFMUstate",
-        allowed::FMU_STATE,
-        |inst: &mut Instance<M>| {
-            // SAFETY: FMI 2.0: the importer's pointer is valid or NULL (checked).
-            let Some(slot) = (unsafe { state.as_mut() }) else {
-                return null_arg(inst, "fmi2GetFMUstate", "FMUstate");
-            };
-            let bytes = match inst.save_state() {
-                Ok(b) => b,
-                Err(e) => {
-                    inst.logger()
-                        .error(&format!("fmi2GetFMUstate: the state cannot be saved: {e}"));
-                    return fmi2Error;
-                }
-            };
-            match tagged::<StateBox>(*slot) {
-                Some(existing) => existing.bytes = bytes, // reuse the importer's previous state
-                None => *slot = StateBox::into_raw(bytes),
+pub unsafe fn get_fmu_state<M: Model>(
+    c: fmi2Component,
+    func: &str,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    guard(c, func, allowed::FMU_STATE, |inst: &mut Instance<M>| {
+        // SAFETY: FMI 2.0: the importer's pointer is valid or NULL (checked).
+        let Some(slot) = (unsafe { state.as_mut() }) else {
+            return null_arg(inst, func, "FMUstate");
+        };
+        let bytes = match inst.save_state() {
+            Ok(b) => b,
+            Err(e) => {
+                inst.logger()
+                    .error(&format!("{func}: the state cannot be saved: {e}"));
+                return fmi2Error;
             }
-            fmi2OK
-        },
-    )
+        };
+        match tagged::<StateBox>(*slot) {
+            Some(existing) => existing.bytes = bytes, // reuse the importer's previous state
+            None => *slot = StateBox::into_raw(bytes),
+        }
+        fmi2OK
+    })
 }
 
 /// fmi2SetFMUstate.
 ///
 /// # Safety
 /// FMI 2.0 arguments (see the module).
-pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+pub unsafe fn set_fmu_state<M: Model>(
+    c: fmi2Component,
+    func: &str,
+    state: fmi2FMUstate,
+) -> fmi2Status {
     guard(
         c,
-        "fmi2SetFMUstate",
+        func,
         allowed::FMU_STATE,
         |inst: &mut Instance<M>| match tagged::<StateBox>(state) {
             Some(b) => inst.restore_state(&b.bytes),
             None => {
-                inst.logger()
-                    .error("fmi2SetFMUstate: FMUstate is NULL or not a state of this FMU");
+                inst.logger().error(&format!(
+                    "{func}: FMUstate is NULL or not a state of this FMU"
+                ));
                 fmi2Error
             }
         },
@@ -356,29 +360,28 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
 ///
 /// # Safety
 /// FMI 2.0 arguments (see the module).
-pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    guard(
-        c,
-        "fmi2FreeFMUstate",
-        allowed::FMU_STATE,
-        |inst: &mut Instance<M>| {
-            // SAFETY: FMI 2.0: the importer's pointer is valid or NULL (checked).
-            let Some(slot) = (unsafe { state.as_mut() }) else {
-                return null_arg(inst, "fmi2FreeFMUstate", "FMUstate");
-            };
-            if slot.is_null() {
-                return fmi2OK;
-            }
-            if StateBox::free(*slot) {
-                *slot = std::ptr::null_mut();
-                fmi2OK
-            } else {
-                inst.logger()
-                    .error("fmi2FreeFMUstate: not a state of this FMU");
-                fmi2Error
-            }
-        },
-    )
+pub unsafe fn free_fmu_state<M: Model>(
+    c: fmi2Component,
+    func: &str,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    guard(c, func, allowed::FMU_STATE, |inst: &mut Instance<M>| {
+        // SAFETY: FMI 2.0: the importer's pointer is valid or NULL (checked).
+        let Some(slot) = (unsafe { state.as_mut() }) else {
+            return null_arg(inst, func, "FMUstate");
+        };
+        if slot.is_null() {
+            return fmi2OK;
+        }
+        if StateBox::free(*slot) {
+            *slot = std::ptr::null_mut();
+            fmi2OK
+        } else {
+            inst.logger()
+                .error(&format!("{func}: not a state of this FMU"));
+            fmi2Error
+        }
+    })
 }
 
 /// fmi2SerializedFMUstateSize.
@@ -387,18 +390,18 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
 /// FMI 2.0 arguments (see the module).
 pub unsafe fn serialized_fmu_state_size<M: Model>(
     c: fmi2Component,
+    func: &str,
     state: fmi2FMUstate,
     size: *mut size_t,
 ) -> fmi2Status {
-    const F: &str = "fmi2SerializedFMUstateSize";
-    guard(c, F, allowed::FMU_STATE, |inst: &mut Instance<M>| {
+    guard(c, func, allowed::FMU_STATE, |inst: &mut Instance<M>| {
         // SAFETY: FMI 2.0: the importer's pointer is valid or NULL (checked).
         match (tagged::<StateBox>(state), unsafe { size.as_mut() }) {
             (Some(b), Some(out)) => {
                 *out = b.bytes.len();
                 fmi2OK
             }
-            _ => null_arg(inst, F, "FMUstate (or not ours) or size"),
+            _ => null_arg(inst, func, "FMUstate (or not ours) or size"),
         }
     })
 }
@@ -409,18 +412,18 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
 /// FMI 2.0 arguments (see the module).
 pub unsafe fn serialize_fmu_state<M: Model>(
     c: fmi2Component,
+    func: &str,
     state: fmi2FMUstate,
     serialized: *mut fmi2Byte,
     size: size_t,
 ) -> fmi2Status {
-    const F: &str = "fmi2SerializeFMUstate";
-    guard(c, F, allowed::FMU_STATE, |inst: &mut Instance<M>| {
+    guard(c, func, allowed::FMU_STATE, |inst: &mut Instance<M>| {
         let Some(b) = tagged::<StateBox>(state) else {
-            return null_arg(inst, F, "FMUstate (or not ours)");
+            return null_arg(inst, func, "FMUstate (or not ours)");
         };
         if size != b.bytes.len() {
             inst.logger().error(&format!(
-                "{F}: size {size} differs from fmi2SerializedFMUstateSize {}",
+                "{func}: size {size} differs from fmi2SerializedFMUstateSize {}",
                 b.bytes.len()
             ));
             return fmi2Error;
@@ -431,7 +434,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
                 out.copy_from_slice(&b.bytes);
                 fmi2OK
             }
-            None => null_arg(inst, F, "serializedState"),
+            None => null_arg(inst, func, "serializedState"),
         }
     })
 }
@@ -442,20 +445,20 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 /// FMI 2.0 arguments (see the module).
 pub unsafe fn deserialize_fmu_state<M: Model>(
     c: fmi2Component,
+    func: &str,
     serialized: *const fmi2Byte,
     size: size_t,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    const F: &str = "fmi2DeSerializeFMUstate";
-    guard(c, F, allowed::FMU_STATE, |inst: &mut Instance<M>| {
+    guard(c, func, allowed::FMU_STATE, |inst: &mut Instance<M>| {
         let (Some(bytes), Some(slot)) =
             // SAFETY: FMI 2.0: the importer passes arrays of the stated length, or NULL (checked).
             (unsafe { slice(serialized as *const u8, size) }, unsafe { state.as_mut() })
         else {
-            return null_arg(inst, F, "serializedState or FMUstate");
+            return null_arg(inst, func, "serializedState or FMUstate");
         };
         if let Err(e) = M::check_state(bytes) {
-            inst.logger().error(&format!("{F}: {e}"));
+            inst.logger().error(&format!("{func}: {e}"));
             return fmi2Error;
         }
         *slot = StateBox::into_raw(bytes.to_vec());

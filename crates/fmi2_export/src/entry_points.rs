@@ -24,7 +24,13 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     nCategories: size_t,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    unsafe { entry::set_debug_logging::<Fmi2Model>(c, loggingOn, nCategories, categories) }
+    unsafe { entry::set_debug_logging::<Fmi2Model>(
+            c,
+            "fmi2SetDebugLogging",
+            loggingOn != fmi2False,
+            nCategories,
+            categories,
+        ) }
 }
 
 #[no_mangle]
@@ -195,12 +201,12 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    unsafe { entry::get_fmu_state::<Fmi2Model>(c, FMUstate) }
+    unsafe { entry::get_fmu_state::<Fmi2Model>(c, "fmi2GetFMUstate", FMUstate) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    unsafe { entry::set_fmu_state::<Fmi2Model>(c, FMUstate) }
+    unsafe { entry::set_fmu_state::<Fmi2Model>(c, "fmi2SetFMUstate", FMUstate) }
 }
 
 #[no_mangle]
@@ -208,7 +214,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    unsafe { entry::free_fmu_state::<Fmi2Model>(c, FMUstate) }
+    unsafe { entry::free_fmu_state::<Fmi2Model>(c, "fmi2FreeFMUstate", FMUstate) }
 }
 
 #[no_mangle]
@@ -217,7 +223,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     FMUstate: fmi2FMUstate,
     size: *mut size_t,
 ) -> fmi2Status {
-    unsafe { entry::serialized_fmu_state_size::<Fmi2Model>(c, FMUstate, size) }
+    unsafe { entry::serialized_fmu_state_size::<Fmi2Model>(c, "fmi2SerializedFMUstateSize", FMUstate, size) }
 }
 
 #[no_mangle]
@@ -227,7 +233,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     serializedState: *mut fmi2Byte,
     size: size_t,
 ) -> fmi2Status {
-    unsafe { entry::serialize_fmu_state::<Fmi2Model>(c, FMUstate, serializedState, size) }
+    unsafe { entry::serialize_fmu_state::<Fmi2Model>(c, "fmi2SerializeFMUstate", FMUstate, serializedState, size) }
 }
 
 #[no_mangle]
@@ -237,7 +243,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: size_t,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    unsafe { entry::deserialize_fmu_state::<Fmi2Model>(c, serializedState, size, FMUstate) }
+    unsafe { entry::deserialize_fmu_state::<Fmi2Model>(c, "fmi2DeSerializeFMUstate", serializedState, size, FMUstate) }
 }
 
 #[no_mangle]

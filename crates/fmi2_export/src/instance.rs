@@ -12,6 +12,23 @@ use crate::types::fmi2Status::{self, *};
 use crate::types::{fmi2DoStepStatus, fmi2LastSuccessfulTime, fmi2PendingStatus, fmi2Terminated};
 use libc::c_char;
 
+/// The standard whose C functions an instance answers (the names in its messages).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Api {
+    Fmi2,
+    Fmi3,
+}
+
+impl Api {
+    /// The C name of the function `f` (`DoStep` -> `fmi2DoStep`).
+    fn name(self, f: &str) -> String {
+        match self {
+            Api::Fmi2 => format!("fmi2{f}"),
+            Api::Fmi3 => format!("fmi3{f}"),
+        }
+    }
+}
+
 /// One FMU instance: the tag, where it stands, and its model.
 /// `repr(C)` with the tag first: the pointer check reads only the first 8 bytes behind a
 /// pointer, whatever else the struct holds.
@@ -19,6 +36,7 @@ use libc::c_char;
 pub struct Instance<M> {
     magic: u64,
     phase: Phase,
+    api: Api,
     pub model: M,
 }
 
@@ -53,14 +71,20 @@ const STATUS_KINDS: [(i32, &str); 4] = [
 ];
 
 impl<M: Model> Instance<M> {
-    /// A new instance in the mode `Instantiated`.
+    /// A new FMI 2.0 instance in the mode `Instantiated`.
     pub fn new(model: M) -> Self {
+        Self::for_api(model, Api::Fmi2)
+    }
+
+    /// A new instance of the standard `api` in the mode `Instantiated`.
+    pub fn for_api(model: M, api: Api) -> Self {
         Instance {
             magic: M::MAGIC,
             phase: Phase {
                 mode: Mode::Instantiated,
                 clock: Clock::default(),
             },
+            api,
             model,
         }
     }
@@ -78,7 +102,7 @@ impl<M: Model> Instance<M> {
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> fmi2Status {
         match self.model.logger_mut().set_debug_logging(on, categories) {
             Ok(()) => fmi2OK,
-            Err(e) => self.err(&e),
+            Err(e) => self.err(&format!("{}: {e}", self.api.name("SetDebugLogging"))),
         }
     }
 
@@ -90,7 +114,13 @@ impl<M: Model> Instance<M> {
     ) -> fmi2Status {
         match self.phase.clock.setup(tolerance, start, stop) {
             Ok(()) => fmi2OK,
-            Err(e) => self.err(&format!("fmi2SetupExperiment: {e}")),
+            Err(e) => {
+                let f = match self.api {
+                    Api::Fmi2 => "fmi2SetupExperiment",
+                    Api::Fmi3 => "fmi3EnterInitializationMode",
+                };
+                self.err(&format!("{f}: {e}"))
+            }
         }
     }
 
@@ -164,15 +194,16 @@ impl<M: Model> Instance<M> {
     /// end, or, when the model stopped, to its last good time with fmi2Terminated set and the
     /// state machine in stepFailed (fmi2Discard).
     pub fn do_step(&mut self, t_c: f64, h: f64) -> fmi2Status {
+        let f = self.api.name("DoStep");
         if let Err(e) = self.phase.clock.check_step(t_c, h) {
-            return self.err(&format!("fmi2DoStep: {e}"));
+            return self.err(&format!("{f}: {e}"));
         }
         match self.model.do_step(t_c, h) {
             Ok(()) => {
                 self.phase.clock.time = t_c + h;
                 fmi2OK
             }
-            Err(StepError::Refused(e)) => self.err(&format!("fmi2DoStep: {e}")),
+            Err(StepError::Refused(e)) => self.err(&format!("{f}: {e}")),
             Err(StepError::Stopped {
                 t_last_good,
                 reason,
@@ -180,12 +211,16 @@ impl<M: Model> Instance<M> {
                 self.phase.clock.time = t_last_good;
                 self.phase.clock.terminated = true;
                 self.phase.mode = Mode::StepFailed;
+                let flag = match self.api {
+                    Api::Fmi2 => "fmi2Terminated",
+                    Api::Fmi3 => "terminateSimulation",
+                };
                 self.model.logger().log(
                     fmi2Discard,
                     "logStatusError",
                     &format!(
-                        "fmi2DoStep stopped at t = {t_last_good} s: {reason}; the simulation \
-                         cannot continue (fmi2Terminated is true)"
+                        "{f} stopped at t = {t_last_good} s: {reason}; the simulation \
+                         cannot continue ({flag} is true)"
                     ),
                 );
                 fmi2Discard

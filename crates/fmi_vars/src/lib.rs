@@ -5,6 +5,8 @@
 //! The generated code names `VarInfo`, `Causality` and `Variability` (of
 //! `fmi2_export::values`): the including module brings them into scope.
 
+pub mod fmi3;
+
 use std::collections::HashMap;
 use std::fmt::Write as _;
 
