@@ -9,7 +9,9 @@ use HypersonicVehicle::model::config::{
 };
 use HypersonicVehicle::model::constants::M_PER_FT;
 use HypersonicVehicle::model::thermal::Thermal;
-use HypersonicVehicle::model::vehicle::{default_scenario, Inputs, Scenario, Simulation};
+use HypersonicVehicle::model::vehicle::{
+    default_scenario, Inputs, Scenario, Simulation, WALL_TOL_K,
+};
 
 /// The default experiment's communication step (s).
 const H: f64 = 0.01;
@@ -112,7 +114,9 @@ fn analytic_elevator_pulse_grows_at_the_unstable_root() {
 /// than the fastest the skin can heat, the convective flux into the cold wall over the heat
 /// capacity of the outer node alone (no conduction, no radiation), times the step. (Before,
 /// the whole interval's rise arrived in one step.) The bare plant from the default start (SAS
-/// off, constant mass) keeps its surface to 1e-9 K per step: a stationary start.
+/// off, constant mass) keeps its surface within `WALL_TOL_K` (1e-6 K) of where it started
+/// over the 3 s: the coupled iterations stop when the wall's estimated distance from its
+/// balance with the trimmed flight is below that, and the flight does not move.
 #[test]
 fn analytic_wall_temperatures_are_continuous_in_time() {
     let th = Thermal::from_config(&parse(DEFAULT_VEHICLE_JSON).unwrap()).unwrap();
@@ -135,23 +139,31 @@ fn analytic_wall_temperatures_are_continuous_in_time() {
     for (name, sc, bound) in [
         ("cold", cold_sc, heating_bound),
         ("default", default_scenario(), heating_bound),
-        ("default, bare plant", bare_sc, 1e-9),
+        ("default, bare plant", bare_sc, f64::INFINITY),
     ] {
         let mut s = sim(DEFAULT_VEHICLE_JSON, &sc);
-        let mut prev = s.outputs().surface_temperature;
-        let mut worst = 0.0f64;
+        let first = s.outputs().surface_temperature;
+        let mut prev = first.clone();
+        let (mut worst, mut drift) = (0.0f64, 0.0f64);
         for k in 0..300 {
             s.do_step(k as f64 * H, H, &Inputs::default()).unwrap();
             let now = s.outputs().surface_temperature;
-            for (a, b) in prev.iter().zip(&now) {
+            for ((a, b), c) in prev.iter().zip(&now).zip(&first) {
                 worst = worst.max((b - a).abs());
+                drift = drift.max((b - c).abs());
             }
             prev = now;
         }
-        println!("{name}: largest change per step {worst:.3e} K, bound {bound:.3e} K");
+        println!(
+            "{name}: largest change per step {worst:.3e} K (bound {bound:.3e} K), from the \
+             start {drift:.3e} K"
+        );
         assert!(worst <= bound, "{name}: {worst} K > {bound} K");
         if name == "cold" {
             assert!(worst > 0.1, "the cold wall heats");
+        }
+        if name == "default, bare plant" {
+            assert!(drift <= WALL_TOL_K, "{name}: {drift} K from the start");
         }
     }
 }

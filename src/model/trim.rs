@@ -6,7 +6,10 @@
 //! accepted step by Broyden's rank-one update (Dennis and Schnabel, Numerical Methods for
 //! Unconstrained Optimization and Nonlinear Equations, 8.1, in the variables divided by their
 //! scales), one residual evaluation per step instead of 2n + 1; it is differenced afresh when a
-//! step fails to cut the residual by `BROYDEN_MIN_REDUCTION`.
+//! step fails to cut the residual by `BROYDEN_MIN_REDUCTION`. A solve can start from the Jacobian
+//! a nearby problem's solve ended with ([`solve_from`]): a sequence of slowly changing problems
+//! (the trim iterated with the wall's thermal state) then differences only when that Jacobian
+//! stops serving.
 
 use crate::model::error::{ModelError, ModelResult};
 use nalgebra::{DMatrix, DVector};
@@ -54,6 +57,9 @@ pub struct NewtonSolution {
     /// Largest scaled residual at `x`.
     pub residual: f64,
     pub iterations: usize,
+    /// The Jacobian the solve ended with (differenced and Broyden-updated, in the unknowns' own
+    /// units), if it formed one or was given one: the start of a nearby problem's solve.
+    pub jacobian: Option<DMatrix<f64>>,
 }
 
 fn norm_inf(v: &[f64]) -> f64 {
@@ -65,25 +71,44 @@ fn norm_inf(v: &[f64]) -> f64 {
 /// A backtracking line search on the residual norm keeps the iteration inside the region where
 /// `f` is defined (a step that makes `f` fail is halved).
 pub fn solve(
+    f: impl FnMut(&[f64], &mut [f64]) -> ModelResult<()>,
+    x0: &[f64],
+    scale: &[f64],
+    opts: &NewtonOptions,
+) -> ModelResult<NewtonSolution> {
+    solve_from(f, x0, scale, opts, None)
+}
+
+/// [`solve`] from the Jacobian `jacobian0` (n x n, e.g. a nearby problem's
+/// [`NewtonSolution::jacobian`]) instead of a differenced one, when [`NewtonOptions::broyden`]
+/// is on: it is Broyden-updated as a differenced one would be, and differenced afresh when a
+/// step it gives fails to cut the residual by `BROYDEN_MIN_REDUCTION`. Ignored otherwise, or
+/// when its size is not n x n.
+pub fn solve_from(
     mut f: impl FnMut(&[f64], &mut [f64]) -> ModelResult<()>,
     x0: &[f64],
     scale: &[f64],
     opts: &NewtonOptions,
+    jacobian0: Option<&DMatrix<f64>>,
 ) -> ModelResult<NewtonSolution> {
     let n = x0.len();
     let mut x = x0.to_vec();
     let mut r = vec![0.0; n];
     f(&x, &mut r)?;
     let mut rn = norm_inf(&r);
-    let mut jac = DMatrix::<f64>::zeros(n, n);
+    let given = jacobian0.filter(|j| opts.broyden && j.shape() == (n, n));
+    let mut jac = given
+        .cloned()
+        .unwrap_or_else(|| DMatrix::<f64>::zeros(n, n));
     // Whether `jac` holds a Jacobian, and whether it was differenced at the present `x`.
-    let (mut have_jac, mut fresh) = (false, false);
+    let (mut have_jac, mut fresh) = (given.is_some(), false);
     for it in 0..opts.max_iterations {
         if rn < opts.tolerance {
             return Ok(NewtonSolution {
                 x,
                 residual: rn,
                 iterations: it,
+                jacobian: have_jac.then_some(jac),
             });
         }
         if !(opts.broyden && have_jac) {
@@ -144,6 +169,7 @@ pub fn solve(
             x,
             residual: rn,
             iterations: opts.max_iterations,
+            jacobian: have_jac.then_some(jac),
         })
     } else {
         Err(ModelError::NoConvergence(format!(
@@ -268,6 +294,64 @@ mod tests {
             broyden < newton,
             "Broyden {broyden} vs Newton {newton} evaluations"
         );
+    }
+
+    /// A solve started from the Jacobian of a nearby problem's solve reaches the new root
+    /// (analytic: exp(x_i) - 1 + 0.1 sum_j x_j = c is solved by x_i = y for every i, with
+    /// exp(y) - 1 + 0.3 y = c) with fewer evaluations than one that differences its own; a
+    /// Jacobian of the wrong size is ignored.
+    #[test]
+    fn analytic_carried_jacobian_solves_a_nearby_problem_with_fewer_evaluations() {
+        let opts = NewtonOptions {
+            tolerance: 1e-12,
+            broyden: true,
+            forward_differences: true,
+            ..NewtonOptions::default()
+        };
+        fn system(
+            c: f64,
+            calls: &mut usize,
+        ) -> impl FnMut(&[f64], &mut [f64]) -> ModelResult<()> + '_ {
+            move |x, r| {
+                *calls += 1;
+                let sum: f64 = x.iter().sum();
+                for (ri, xi) in r.iter_mut().zip(x) {
+                    *ri = xi.exp() - 1.0 + 0.1 * sum - c;
+                }
+                Ok(())
+            }
+        }
+        let mut calls = 0;
+        let first = solve(system(0.0, &mut calls), &[0.5, -0.3, 0.4], &[1.0; 3], &opts).unwrap();
+        let jac = first
+            .jacobian
+            .expect("a Broyden solve ends with a Jacobian");
+        // the nearby problem c = 1e-3: by symmetry x_i = y with exp(y) - 1 + 0.3 y = 1e-3
+        let (mut own, mut carried, mut wrong) = (0, 0, 0);
+        let a = solve(system(1e-3, &mut own), &first.x, &[1.0; 3], &opts).unwrap();
+        let b = solve_from(
+            system(1e-3, &mut carried),
+            &first.x,
+            &[1.0; 3],
+            &opts,
+            Some(&jac),
+        )
+        .unwrap();
+        let small = DMatrix::<f64>::identity(2, 2);
+        let c = solve_from(
+            system(1e-3, &mut wrong),
+            &first.x,
+            &[1.0; 3],
+            &opts,
+            Some(&small),
+        )
+        .unwrap();
+        for s in [&a, &b, &c] {
+            let y = s.x[0];
+            assert!((y.exp() - 1.0 + 0.3 * y - 1e-3).abs() < 1e-11, "{:?}", s.x);
+        }
+        assert!(carried < own, "carried {carried} vs own {own} evaluations");
+        assert_eq!(wrong, own, "a Jacobian of the wrong size is not used");
     }
 
     #[test]

@@ -75,6 +75,40 @@ impl PiecewiseLinear {
         }
     }
 
+    /// The linear piece of the table that holds `t` (K): the property is exactly
+    /// [`LinearPiece::at`] over `[lo_k, hi_k)`, with the same arithmetic as [`Self::eval`]; beyond
+    /// the table's ends the piece is the constant end value, out to infinity.
+    pub fn piece(&self, t: f64) -> LinearPiece {
+        let n = self.t_k.len();
+        match self.segment(t) {
+            Some(k) => LinearPiece {
+                t0_k: self.t_k[k],
+                v0: self.value[k],
+                slope: self.slope(k),
+                lo_k: self.t_k[k],
+                hi_k: self.t_k[k + 1],
+            },
+            None if t < self.t_k[0] => LinearPiece {
+                t0_k: self.t_k[0],
+                v0: self.value[0],
+                slope: 0.0,
+                lo_k: f64::NEG_INFINITY,
+                hi_k: if n > 1 { self.t_k[0] } else { f64::INFINITY },
+            },
+            None => LinearPiece {
+                t0_k: self.t_k[n - 1],
+                v0: self.value[n - 1],
+                slope: 0.0,
+                lo_k: if n > 1 {
+                    self.t_k[n - 1]
+                } else {
+                    f64::NEG_INFINITY
+                },
+                hi_k: f64::INFINITY,
+            },
+        }
+    }
+
     /// Smallest value anywhere (at a table point, since the function is piecewise linear).
     pub fn min_value(&self) -> f64 {
         self.value.iter().copied().fold(f64::INFINITY, f64::min)
@@ -91,6 +125,29 @@ impl PiecewiseLinear {
             t_k: self.t_k.clone(),
             value: self.value.iter().map(|v| v * factor).collect(),
         }
+    }
+}
+
+/// One linear piece of a [`PiecewiseLinear`] table: `v0 + slope (T - t0_k)` for T in
+/// `[lo_k, hi_k)` (K).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearPiece {
+    pub t0_k: f64,
+    pub v0: f64,
+    pub slope: f64,
+    pub lo_k: f64,
+    pub hi_k: f64,
+}
+
+impl LinearPiece {
+    /// The piece's linear law at `t` (K), inside the piece or extended beyond it.
+    pub fn at(&self, t: f64) -> f64 {
+        self.v0 + self.slope * (t - self.t0_k)
+    }
+
+    /// Whether `t` (K) lies in the piece.
+    pub fn holds(&self, t: f64) -> bool {
+        t >= self.lo_k && t < self.hi_k
     }
 }
 
@@ -227,6 +284,11 @@ impl Material {
     /// Conductivity (W/(m K)) at `t` (K).
     pub fn k_w_m_k(&self, t: f64) -> f64 {
         self.conductivity.eval(t)
+    }
+
+    /// The linear piece of the conductivity table (W/(m K)) that holds `t` (K).
+    pub fn conductivity_piece(&self, t: f64) -> LinearPiece {
+        self.conductivity.piece(t)
     }
 }
 

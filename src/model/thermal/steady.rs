@@ -11,10 +11,6 @@
 use super::{SurfaceHeating, Thermal, ThermalState};
 use crate::model::error::{ModelError, ModelResult};
 
-/// Secant iterations of one face's inner-node temperature (k(T) at that node), and the
-/// relative step below which they stop (1e-9 K at 1000 K, the surface's own tolerance).
-const FACE_ITERATIONS: usize = 60;
-const FACE_REL_TOL: f64 = 1e-12;
 /// Iterations of the surface temperature (secant, safeguarded by a bracket), and its
 /// tolerance (K).
 const SURFACE_ITERATIONS: usize = 200;
@@ -242,8 +238,7 @@ impl Thermal {
     /// inner face at `t_in_k` (K), marching outward from that face, into `temps`; returns the
     /// surface temperature (K). Each node's temperature solves
     /// `q = (T_a - T_b) / (d_a / k(T_a) + d_b / k(T_b))` for the outer node `T_a` given the
-    /// inner `T_b` (and the inner face's half cell for the innermost node), by the secant
-    /// method on the fixed point of `T_a = T_b + q (d_a / k(T_a) + d_b / k(T_b))`.
+    /// inner `T_b` (and the inner face's half cell for the innermost node): see [`node_outward`].
     fn march_out(&self, t_in_k: f64, q: f64, temps: &mut [f64]) -> f64 {
         let layup = self.layup();
         let cells = layup.cells();
@@ -255,22 +250,103 @@ impl Thermal {
         for j in (0..n).rev() {
             let c = &cells[j];
             let mat = layup.material_of(c);
-            let phi = |ta: f64| t + q * (r_known + c.d_in_m / mat.k_w_m_k(ta));
-            let (mut t0, mut t1) = (t, phi(t));
-            let (mut g0, mut g1) = (t1 - t0, phi(t1) - t1);
-            for _ in 0..FACE_ITERATIONS {
-                if g1 == 0.0 || (t1 - t0).abs() <= FACE_REL_TOL * t1.abs() || g1 == g0 {
-                    break;
-                }
-                let t2 = t1 - g1 * (t1 - t0) / (g1 - g0);
-                (t0, g0) = (t1, g1);
-                t1 = t2;
-                g1 = phi(t1) - t1;
-            }
-            t = t1;
+            t = node_outward(mat, t + q * r_known, q * c.d_in_m);
             temps[j] = t;
             r_known = c.d_out_m / mat.k_w_m_k(t);
         }
         t
+    }
+}
+
+/// Most linear pieces of a conductivity table [`node_outward`] visits before it falls back to
+/// the secant method (a node's temperature lies a few pieces from its first guess at most).
+const NODE_PIECES: usize = 16;
+
+/// The temperature `T` (K) of a node whose half cell of conductivity `k(T)` (`mat`) carries the
+/// flux `q` over the half-thickness `d` (`qd = q d`, W/m) from `T` down to `c` (K):
+/// `(T - c) k(T) = qd`. On a linear piece `k = k_c + s (T - c)` of the table this is the
+/// quadratic `s w^2 + k_c w - qd = 0` in `w = T - c`, whose root with `k(T) > 0` is
+/// `w = 2 qd / (k_c + sqrt(k_c^2 + 4 s qd))`: exact, with no iteration, when it falls in the
+/// piece; otherwise the piece that holds it is tried next. A root no piece holds (a
+/// conductivity falling so steeply that `(T - c) k(T)` is not monotonic) is found by the
+/// secant method on the fixed point `T = c + qd / k(T)`.
+fn node_outward(mat: &super::material::Material, c: f64, qd: f64) -> f64 {
+    if qd == 0.0 {
+        return c;
+    }
+    let mut guess = c + qd / mat.k_w_m_k(c);
+    for _ in 0..NODE_PIECES {
+        let p = mat.conductivity_piece(guess);
+        let k_c = p.at(c);
+        let disc = k_c * k_c + 4.0 * p.slope * qd;
+        if !(disc >= 0.0 && k_c.is_finite() && k_c + disc.sqrt() > 0.0) {
+            break;
+        }
+        let t = c + 2.0 * qd / (k_c + disc.sqrt());
+        if p.holds(t) || !t.is_finite() {
+            return t;
+        }
+        guess = t;
+    }
+    node_outward_secant(mat, c, qd)
+}
+
+/// Secant iterations of the fallback in [`node_outward`], and the relative step below which
+/// they stop.
+const FACE_ITERATIONS: usize = 60;
+const FACE_REL_TOL: f64 = 1e-12;
+
+/// [`node_outward`] by the secant method on the fixed point `T = c + qd / k(T)`, from `c`.
+fn node_outward_secant(mat: &super::material::Material, c: f64, qd: f64) -> f64 {
+    let phi = |ta: f64| c + qd / mat.k_w_m_k(ta);
+    let (mut t0, mut t1) = (c, phi(c));
+    let (mut g0, mut g1) = (t1 - t0, phi(t1) - t1);
+    for _ in 0..FACE_ITERATIONS {
+        if g1 == 0.0 || (t1 - t0).abs() <= FACE_REL_TOL * t1.abs() || g1 == g0 {
+            break;
+        }
+        let t2 = t1 - g1 * (t1 - t0) / (g1 - g0);
+        (t0, g0) = (t1, g1);
+        t1 = t2;
+        g1 = phi(t1) - t1;
+    }
+    t1
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::thermal::material::{Material, PiecewiseLinear};
+
+    /// A conductivity rising, then falling, then flat beyond its table (W/(m K) against K).
+    fn material() -> Material {
+        let k = PiecewiseLinear::new(&[300.0, 600.0, 900.0, 1500.0], &[0.05, 0.12, 0.1, 0.3], "k")
+            .unwrap();
+        let cp = PiecewiseLinear::constant(800.0, "cp").unwrap();
+        Material::homogenised("test", 100.0, 1.0, k, cp).unwrap()
+    }
+
+    /// The node temperature solves its own equation (T - c) k(T) = q d to round-off (analytic:
+    /// the equation itself), inside the table, across its pieces and beyond its ends, for heat
+    /// flowing either way, and agrees with the secant fallback.
+    #[test]
+    fn analytic_node_temperature_solves_its_half_cell_flux() {
+        const REL_TOL: f64 = 1e-12;
+        let mat = material();
+        for c in [200.0, 310.0, 650.0, 1400.0, 1800.0] {
+            for qd in [-60.0, -5.0, -0.01, 0.0, 0.01, 5.0, 60.0, 400.0] {
+                let t = node_outward(&mat, c, qd);
+                let residual = (t - c) * mat.k_w_m_k(t) - qd;
+                assert!(
+                    residual.abs() <= REL_TOL * qd.abs().max(1.0) * 10.0,
+                    "c {c} qd {qd}: T {t}, residual {residual:e}"
+                );
+                let secant = node_outward_secant(&mat, c, qd);
+                assert!(
+                    (t - secant).abs() <= 1e-9 * t.abs(),
+                    "c {c} qd {qd}: exact {t}, secant {secant}"
+                );
+            }
+        }
     }
 }

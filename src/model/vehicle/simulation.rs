@@ -169,6 +169,7 @@ macro_rules! rhs {
 }
 
 mod thermal_start;
+pub use thermal_start::WALL_TOL_K;
 
 impl Simulation {
     /// Builds the vehicle from the configuration and the scenario, trims it (when asked) and

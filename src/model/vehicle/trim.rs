@@ -6,6 +6,7 @@ use super::options::InitialCondition;
 use super::plant::{Controls, Layout, Scratch, SlowState, Vehicle};
 use crate::model::error::{ModelError, ModelResult};
 use crate::model::trim::{self, NewtonOptions};
+use nalgebra::DMatrix;
 
 /// Residual tolerance of the trim in the state derivatives (SI: m/s^2, rad/s, rad/s^2, m/s^2).
 /// Broyden's last step lands anywhere below it (superlinear, not quadratic, convergence), so it
@@ -34,6 +35,9 @@ pub struct Trim {
     pub iterations: usize,
     /// Residual evaluations (each one derivative evaluation of the vehicle), all starts.
     pub evaluations: usize,
+    /// The solver's last Jacobian of the residual in the unknowns (alpha, elevator, phi, eta):
+    /// a warm-started trim of a nearby problem starts from it instead of differencing.
+    pub jacobian: Option<DMatrix<f64>>,
 }
 
 /// The limits a trim must respect.
@@ -46,7 +50,7 @@ pub struct TrimLimits {
 /// Solves the trim at the state `base` (its alpha, pitch rate and modal deflections are the
 /// unknowns' places) with the diffuser area ratio `diffuser`. The vehicle's engine must be the
 /// quasi-steady one (the duct volume starts at its equilibrium afterwards). `warm`, a trim of a
-/// nearby problem, is tried first as the starting point.
+/// nearby problem, is tried first as the starting point, with its Jacobian.
 #[allow(clippy::too_many_arguments)] // the vehicle at a time and state, and the problem's data
 pub fn solve(
     vehicle: &Vehicle,
@@ -105,17 +109,17 @@ pub fn solve(
     let warm_start = warm.filter(|w| w.eta.len() == n).map(|w| {
         let mut x0 = vec![w.alpha_rad, w.elevator_rad, w.equivalence_ratio];
         x0.extend_from_slice(&w.eta);
-        x0
+        (x0, w.jacobian.as_ref())
     });
     let cold_starts = TRIM_STARTS.iter().map(|&(alpha_deg, elevator_deg, phi)| {
         let mut x0 = vec![0.0; 3 + n];
         x0[0] = alpha_deg.to_radians();
         x0[1] = elevator_deg.to_radians();
         x0[2] = phi;
-        x0
+        (x0, None)
     });
-    for x0 in warm_start.into_iter().chain(cold_starts) {
-        match trim::solve(&mut residual, &x0, &scale, &options) {
+    for (x0, jacobian) in warm_start.into_iter().chain(cold_starts) {
+        match trim::solve_from(&mut residual, &x0, &scale, &options, jacobian) {
             Ok(s) => {
                 solution = Some(s);
                 break;
@@ -152,5 +156,6 @@ pub fn solve(
         residual: sol.residual,
         iterations: sol.iterations,
         evaluations,
+        jacobian: sol.jacobian,
     })
 }

@@ -7,13 +7,14 @@
 //!   inner face at the initial structure temperature, its outer face in balance between the
 //!   heating, the radiation and the conduction. The heating depends on the wall (the Eckert
 //!   reference temperature) and on the flight (the trim), and the trim on the wall (the skin
-//!   friction): heating, wall and trim are iterated until the wall moves by less than
-//!   [`WALL_TOL_K`], each trim warm-started from the last;
+//!   friction): heating, wall and trim are iterated until the wall would move by less than
+//!   [`WALL_TOL_K`] at the next iteration (estimated from the last two moves), each trim
+//!   warm-started from the last and from its Jacobian;
 //! * `soaked`: the equilibrium wall integrated at the trimmed flight condition for the soak
 //!   time (backward Euler in steps growing from [`SOAK_FIRST_STEP_S`] by [`SOAK_GROWTH`] up to
 //!   [`SOAK_MAX_STEP_S`], the heating recomputed at every step from the wall), the modes solved
 //!   at the resulting structure temperatures and the vehicle re-trimmed, iterated until the
-//!   soaked wall moves by less than [`WALL_TOL_K`].
+//!   soaked wall would move by less than [`WALL_TOL_K`].
 //!
 //! Then the first thermal interval begins: the conduction is advanced over it with the heating
 //! of the trimmed flow.
@@ -25,16 +26,16 @@ use crate::model::vehicle::coupling::{FlowHeating, SlowModels};
 use crate::model::vehicle::options::ThermalStart;
 use crate::model::vehicle::plant::{Plant, Scratch};
 
-/// The coupled iterations stop when no wall temperature (K) moved by more than this. A wall
+/// The coupled iterations stop when no wall temperature (K) would move by more than this at the
+/// next one (the wall's distance from its balance with the last trim's heating). A wall
 /// that far from its balance relaxes towards it at the skin's own rate; the skin's 400 K jump
 /// of the cold start moved the open-loop vehicle by 0.16 rad in 5 s, so 1e-6 K moves it by
-/// about 4e-10 rad, far below the 1e-6 rad the trim must hold to (and the iterations converge
-/// by a factor of about 500 each, so the last one lands well below it).
+/// about 4e-10 rad, far below the 1e-6 rad the trim must hold to (the iterations converge by a
+/// factor of about 500 each, and stop at the first whose estimated next move is below it).
 pub const WALL_TOL_K: f64 = 1e-6;
-/// The modes are solved again in the coupled iterations when a structure temperature moved by
-/// more than this (K) since they were: a hundredth of the kelvins at which a simulation
-/// re-solves them (`structure.resolve.temperature_change_k`, 2 K).
-pub const MODES_TOL_K: f64 = 2e-2;
+/// The coupled iterations' contraction below which the next move is estimated from the last
+/// two (see `next_move_k`): a tenth, fifty times weaker than the default condition's.
+const TRUSTED_CONTRACTION: f64 = 0.1;
 /// Most coupled iterations (each a heating, a wall and a trim) before giving up.
 const MAX_ITERATIONS: usize = 30;
 /// The soak's first backward-Euler step (s): the conduction model's own longest implicit
@@ -113,7 +114,8 @@ impl Simulation {
         // the last equilibrium wall: the next one starts from it (its surface fluxes are the
         // steady solver's guesses), not from what `then` made of it
         let mut equilibrium: Option<Vec<f64>> = None;
-        for iteration in 0..MAX_ITERATIONS {
+        let mut moved_before = f64::INFINITY;
+        for _ in 0..MAX_ITERATIONS {
             self.evaluate_at_start()?;
             let plant = &self.vehicle.plant;
             let models = &mut self.state.models;
@@ -134,7 +136,10 @@ impl Simulation {
                 .zip(&models.start_structure_k)
                 .map(|(a, b)| (a - b).abs())
                 .fold(0.0, f64::max);
-            if structure_moved > MODES_TOL_K || iteration == 0 {
+            // the modes are solved again by the rule a simulation follows
+            // (`structure.resolve.temperature_change_k`): a wall whose structure moved less
+            // keeps the modes the vehicle was built with, as a simulation would
+            if structure_moved >= plant.structure.resolve_policy().temperature_change_k {
                 models.modes_temps_k.clone_from(&models.start_structure_k);
                 models.solve_modes_in_force(plant, &mut self.slow, false)?;
             }
@@ -142,15 +147,30 @@ impl Simulation {
                 self.trim()?;
             }
             // without the trim the flight, and so the heating, does not change
-            if moved <= WALL_TOL_K || !self.options.initial.trim {
+            if !self.options.initial.trim || next_move_k(moved, moved_before) <= WALL_TOL_K {
                 return Ok(());
             }
             previous = Some(wall_now);
+            moved_before = moved;
         }
         Err(ModelError::NoConvergence(format!(
             "initial_thermal_state: the wall and the trim did not settle in {MAX_ITERATIONS} \
              iterations"
         )))
+    }
+}
+
+/// What the wall will move (K) at the next coupled iteration, estimated from its last two
+/// moves: the iterations contract geometrically (by a factor of about 500 at the default
+/// condition), so after a move `moved` at the ratio `moved / moved_before` the next is their
+/// product. The estimate is trusted only after two moves and when the contraction is strong (a
+/// ratio below [`TRUSTED_CONTRACTION`]); otherwise the next move is taken to be the last.
+fn next_move_k(moved: f64, moved_before: f64) -> f64 {
+    let ratio = moved / moved_before;
+    if moved_before.is_finite() && ratio < TRUSTED_CONTRACTION {
+        moved * ratio
+    } else {
+        moved
     }
 }
 
