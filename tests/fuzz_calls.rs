@@ -26,6 +26,8 @@
 
 mod support;
 
+use support::rng::Rng;
+
 use std::ffi::{c_char, CStr, CString};
 use support::fmu::{self, Fmu, CAPTURES_LOG, DISCARD, ERROR, OK};
 use HypersonicVehicle::fmi2;
@@ -37,28 +39,6 @@ const FATAL: i32 = 4;
 /// Instances in the pool, and FMU states the fuzzer keeps at a time.
 const SLOTS: usize = 3;
 const MAX_STATES: usize = 6;
-
-/// SplitMix64 (Steele, Lea, Flood 2014): a small seeded generator, enough for fuzzing.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-    fn chance(&mut self, percent: u64) -> bool {
-        self.next() % 100 < percent
-    }
-    fn pick<T: Copy>(&mut self, xs: &[T]) -> T {
-        xs[self.below(xs.len())]
-    }
-}
 
 /// The states of FMI 2.0.4 section 4.2.4 this FMU can be in (a restored mutated state may put
 /// it in the error state).

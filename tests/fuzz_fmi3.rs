@@ -19,6 +19,8 @@
 
 mod support;
 
+use support::rng::Rng;
+
 use std::ffi::CString;
 use support::fmu3::{vr3, Fmu3};
 use HypersonicVehicle::fmi3;
@@ -29,25 +31,6 @@ const OK: i32 = 0;
 const DISCARD: i32 = 2;
 const ERROR: i32 = 3;
 const FATAL: i32 = 4;
-
-/// SplitMix64 (Steele, Lea, Flood 2014), as the FMI 2.0 fuzzer.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-    fn pick<T: Copy>(&mut self, xs: &[T]) -> T {
-        xs[self.below(xs.len())]
-    }
-}
 
 /// The states of the FMI 3.0 Co-Simulation state machine this FMU enters.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

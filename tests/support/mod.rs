@@ -2,3 +2,4 @@
 pub mod fmu;
 pub mod fmu3;
 pub mod published;
+pub mod rng;

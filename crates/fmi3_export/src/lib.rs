@@ -435,372 +435,170 @@ macro_rules! export_fmi3 {
                 }
             }
 
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetFloat32(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            nvr: size_t,
-            values: *mut f32,
-            nValues: size_t,
-        ) -> fmi3Status {
-            let _ = (vr, values, nValues);
-            entry::no_such_type::<M>(c, "fmi3GetFloat32", "Float32", nvr)
-        }
+            ::fmi3_export::no_such_type! {
+                M;
+                Float32 f32, fmi3GetFloat32 fmi3SetFloat32;
+                Int8 i8, fmi3GetInt8 fmi3SetInt8;
+                UInt8 u8, fmi3GetUInt8 fmi3SetUInt8;
+                Int16 i16, fmi3GetInt16 fmi3SetInt16;
+                UInt16 u16, fmi3GetUInt16 fmi3SetUInt16;
+                UInt32 u32, fmi3GetUInt32 fmi3SetUInt32;
+                Int64 i64, fmi3GetInt64 fmi3SetInt64;
+                UInt64 u64, fmi3GetUInt64 fmi3SetUInt64;
+            }
 
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3SetFloat32(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            nvr: size_t,
-            values: *const f32,
-            nValues: size_t,
-        ) -> fmi3Status {
-            let _ = (vr, values, nValues);
-            entry::no_such_type::<M>(c, "fmi3SetFloat32", "Float32", nvr)
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetInt8(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            nvr: size_t,
-            values: *mut i8,
-            nValues: size_t,
-        ) -> fmi3Status {
-            let _ = (vr, values, nValues);
-            entry::no_such_type::<M>(c, "fmi3GetInt8", "Int8", nvr)
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3SetInt8(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            nvr: size_t,
-            values: *const i8,
-            nValues: size_t,
-        ) -> fmi3Status {
-            let _ = (vr, values, nValues);
-            entry::no_such_type::<M>(c, "fmi3SetInt8", "Int8", nvr)
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetUInt8(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            nvr: size_t,
-            values: *mut u8,
-            nValues: size_t,
-        ) -> fmi3Status {
-            let _ = (vr, values, nValues);
-            entry::no_such_type::<M>(c, "fmi3GetUInt8", "UInt8", nvr)
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3SetUInt8(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            nvr: size_t,
-            values: *const u8,
-            nValues: size_t,
-        ) -> fmi3Status {
-            let _ = (vr, values, nValues);
-            entry::no_such_type::<M>(c, "fmi3SetUInt8", "UInt8", nvr)
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetInt16(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            nvr: size_t,
-            values: *mut i16,
-            nValues: size_t,
-        ) -> fmi3Status {
-            let _ = (vr, values, nValues);
-            entry::no_such_type::<M>(c, "fmi3GetInt16", "Int16", nvr)
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3SetInt16(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            nvr: size_t,
-            values: *const i16,
-            nValues: size_t,
-        ) -> fmi3Status {
-            let _ = (vr, values, nValues);
-            entry::no_such_type::<M>(c, "fmi3SetInt16", "Int16", nvr)
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetUInt16(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            nvr: size_t,
-            values: *mut u16,
-            nValues: size_t,
-        ) -> fmi3Status {
-            let _ = (vr, values, nValues);
-            entry::no_such_type::<M>(c, "fmi3GetUInt16", "UInt16", nvr)
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3SetUInt16(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            nvr: size_t,
-            values: *const u16,
-            nValues: size_t,
-        ) -> fmi3Status {
-            let _ = (vr, values, nValues);
-            entry::no_such_type::<M>(c, "fmi3SetUInt16", "UInt16", nvr)
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetUInt32(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            nvr: size_t,
-            values: *mut u32,
-            nValues: size_t,
-        ) -> fmi3Status {
-            let _ = (vr, values, nValues);
-            entry::no_such_type::<M>(c, "fmi3GetUInt32", "UInt32", nvr)
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3SetUInt32(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            nvr: size_t,
-            values: *const u32,
-            nValues: size_t,
-        ) -> fmi3Status {
-            let _ = (vr, values, nValues);
-            entry::no_such_type::<M>(c, "fmi3SetUInt32", "UInt32", nvr)
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetInt64(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            nvr: size_t,
-            values: *mut i64,
-            nValues: size_t,
-        ) -> fmi3Status {
-            let _ = (vr, values, nValues);
-            entry::no_such_type::<M>(c, "fmi3GetInt64", "Int64", nvr)
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3SetInt64(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            nvr: size_t,
-            values: *const i64,
-            nValues: size_t,
-        ) -> fmi3Status {
-            let _ = (vr, values, nValues);
-            entry::no_such_type::<M>(c, "fmi3SetInt64", "Int64", nvr)
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetUInt64(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            nvr: size_t,
-            values: *mut u64,
-            nValues: size_t,
-        ) -> fmi3Status {
-            let _ = (vr, values, nValues);
-            entry::no_such_type::<M>(c, "fmi3GetUInt64", "UInt64", nvr)
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3SetUInt64(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            nvr: size_t,
-            values: *const u64,
-            nValues: size_t,
-        ) -> fmi3Status {
-            let _ = (vr, values, nValues);
-            entry::no_such_type::<M>(c, "fmi3SetUInt64", "UInt64", nvr)
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3EnterEventMode(c: fmi3Instance) -> fmi3Status {
-
-            entry::not_provided::<M>(c, "fmi3EnterEventMode", "this FMU has no Event Mode (hasEventMode = false)")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3EnterStepMode(c: fmi3Instance) -> fmi3Status {
-
-            entry::not_provided::<M>(c, "fmi3EnterStepMode", "this FMU has no Event Mode (hasEventMode = false): it is in Step Mode from fmi3ExitInitializationMode on")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(c: fmi3Instance) -> fmi3Status {
-
-            entry::not_provided::<M>(c, "fmi3EvaluateDiscreteStates", "providesEvaluateDiscreteStates = false")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3UpdateDiscreteStates(c: fmi3Instance, discreteStatesNeedUpdate: *mut bool, terminateSimulation: *mut bool, nominalsOfContinuousStatesChanged: *mut bool, valuesOfContinuousStatesChanged: *mut bool, nextEventTimeDefined: *mut bool, nextEventTime: *mut f64) -> fmi3Status {
-            let _ = (discreteStatesNeedUpdate, terminateSimulation, nominalsOfContinuousStatesChanged, valuesOfContinuousStatesChanged, nextEventTimeDefined, nextEventTime);
-            entry::not_provided::<M>(c, "fmi3UpdateDiscreteStates", "this FMU has no Event Mode (hasEventMode = false)")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3EnterConfigurationMode(c: fmi3Instance) -> fmi3Status {
-
-            entry::not_provided::<M>(c, "fmi3EnterConfigurationMode", "this FMU has no structural parameters")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3ExitConfigurationMode(c: fmi3Instance) -> fmi3Status {
-
-            entry::not_provided::<M>(c, "fmi3ExitConfigurationMode", "this FMU has no structural parameters")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(c: fmi3Instance, vr: fmi3ValueReference, nDependencies: *mut size_t) -> fmi3Status {
-            let _ = (vr, nDependencies);
-            entry::not_provided::<M>(c, "fmi3GetNumberOfVariableDependencies", "providesPerElementDependencies = false (the dependencies are in modelDescription.xml)")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetVariableDependencies(c: fmi3Instance, dependent: fmi3ValueReference, elementIndicesOfDependent: *mut size_t, independents: *mut fmi3ValueReference, elementIndicesOfIndependents: *mut size_t, dependencyKinds: *mut fmi3Enum, nDependencies: size_t) -> fmi3Status {
-            let _ = (dependent, elementIndicesOfDependent, independents, elementIndicesOfIndependents, dependencyKinds, nDependencies);
-            entry::not_provided::<M>(c, "fmi3GetVariableDependencies", "providesPerElementDependencies = false (the dependencies are in modelDescription.xml)")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetClock(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Clock) -> fmi3Status {
-            let _ = (vr, nvr, values);
-            entry::not_provided::<M>(c, "fmi3GetClock", "this FMU has no clocks")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3SetClock(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Clock) -> fmi3Status {
-            let _ = (vr, nvr, values);
-            entry::not_provided::<M>(c, "fmi3SetClock", "this FMU has no clocks")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetIntervalDecimal(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, intervals: *mut f64, qualifiers: *mut fmi3Enum) -> fmi3Status {
-            let _ = (vr, nvr, intervals, qualifiers);
-            entry::not_provided::<M>(c, "fmi3GetIntervalDecimal", "this FMU has no clocks")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetIntervalFraction(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, counters: *mut u64, resolutions: *mut u64, qualifiers: *mut fmi3Enum) -> fmi3Status {
-            let _ = (vr, nvr, counters, resolutions, qualifiers);
-            entry::not_provided::<M>(c, "fmi3GetIntervalFraction", "this FMU has no clocks")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetShiftDecimal(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, shifts: *mut f64) -> fmi3Status {
-            let _ = (vr, nvr, shifts);
-            entry::not_provided::<M>(c, "fmi3GetShiftDecimal", "this FMU has no clocks")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetShiftFraction(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, counters: *mut u64, resolutions: *mut u64) -> fmi3Status {
-            let _ = (vr, nvr, counters, resolutions);
-            entry::not_provided::<M>(c, "fmi3GetShiftFraction", "this FMU has no clocks")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3SetIntervalDecimal(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, intervals: *const f64) -> fmi3Status {
-            let _ = (vr, nvr, intervals);
-            entry::not_provided::<M>(c, "fmi3SetIntervalDecimal", "this FMU has no clocks")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3SetIntervalFraction(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, counters: *const u64, resolutions: *const u64) -> fmi3Status {
-            let _ = (vr, nvr, counters, resolutions);
-            entry::not_provided::<M>(c, "fmi3SetIntervalFraction", "this FMU has no clocks")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3SetShiftDecimal(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, shifts: *const f64) -> fmi3Status {
-            let _ = (vr, nvr, shifts);
-            entry::not_provided::<M>(c, "fmi3SetShiftDecimal", "this FMU has no clocks")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3SetShiftFraction(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: size_t, counters: *const u64, resolutions: *const u64) -> fmi3Status {
-            let _ = (vr, nvr, counters, resolutions);
-            entry::not_provided::<M>(c, "fmi3SetShiftFraction", "this FMU has no clocks")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3ActivateModelPartition(c: fmi3Instance, clockReference: fmi3ValueReference, activationTime: f64) -> fmi3Status {
-            let _ = (clockReference, activationTime);
-            entry::not_provided::<M>(c, "fmi3ActivateModelPartition", "this FMU implements Co-Simulation, not Scheduled Execution")
-        }
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: fmi3Instance) -> fmi3Status {
-
-            entry::not_provided::<M>(c, "fmi3EnterContinuousTimeMode", "this FMU implements Co-Simulation, not Model Exchange")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3CompletedIntegratorStep(c: fmi3Instance, noSetFMUStatePriorToCurrentPoint: fmi3Boolean, enterEventMode: *mut bool, terminateSimulation: *mut bool) -> fmi3Status {
-            let _ = (noSetFMUStatePriorToCurrentPoint, enterEventMode, terminateSimulation);
-            entry::not_provided::<M>(c, "fmi3CompletedIntegratorStep", "this FMU implements Co-Simulation, not Model Exchange")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3SetTime(c: fmi3Instance, time: f64) -> fmi3Status {
-            let _ = time;
-            entry::not_provided::<M>(c, "fmi3SetTime", "this FMU implements Co-Simulation, not Model Exchange")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3SetContinuousStates(c: fmi3Instance, continuousStates: *const f64, nContinuousStates: size_t) -> fmi3Status {
-            let _ = (continuousStates, nContinuousStates);
-            entry::not_provided::<M>(c, "fmi3SetContinuousStates", "this FMU implements Co-Simulation, not Model Exchange")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(c: fmi3Instance, derivatives: *mut f64, nContinuousStates: size_t) -> fmi3Status {
-            let _ = (derivatives, nContinuousStates);
-            entry::not_provided::<M>(c, "fmi3GetContinuousStateDerivatives", "this FMU implements Co-Simulation, not Model Exchange")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetEventIndicators(c: fmi3Instance, eventIndicators: *mut f64, nEventIndicators: size_t) -> fmi3Status {
-            let _ = (eventIndicators, nEventIndicators);
-            entry::not_provided::<M>(c, "fmi3GetEventIndicators", "this FMU implements Co-Simulation, not Model Exchange")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetContinuousStates(c: fmi3Instance, continuousStates: *mut f64, nContinuousStates: size_t) -> fmi3Status {
-            let _ = (continuousStates, nContinuousStates);
-            entry::not_provided::<M>(c, "fmi3GetContinuousStates", "this FMU implements Co-Simulation, not Model Exchange")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(c: fmi3Instance, nominals: *mut f64, nContinuousStates: size_t) -> fmi3Status {
-            let _ = (nominals, nContinuousStates);
-            entry::not_provided::<M>(c, "fmi3GetNominalsOfContinuousStates", "this FMU implements Co-Simulation, not Model Exchange")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(c: fmi3Instance, nEventIndicators: *mut size_t) -> fmi3Status {
-            let _ = nEventIndicators;
-            entry::not_provided::<M>(c, "fmi3GetNumberOfEventIndicators", "this FMU implements Co-Simulation, not Model Exchange")
-        }
-
-        #[no_mangle]
-        pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(c: fmi3Instance, nContinuousStates: *mut size_t) -> fmi3Status {
-            let _ = nContinuousStates;
-            entry::not_provided::<M>(c, "fmi3GetNumberOfContinuousStates", "this FMU implements Co-Simulation, not Model Exchange")
-        }
-
+            ::fmi3_export::not_provided! {
+                M, "this FMU has no Event Mode (hasEventMode = false)";
+                fmi3EnterEventMode();
+                fmi3UpdateDiscreteStates(
+                    discreteStatesNeedUpdate: *mut bool,
+                    terminateSimulation: *mut bool,
+                    nominalsOfContinuousStatesChanged: *mut bool,
+                    valuesOfContinuousStatesChanged: *mut bool,
+                    nextEventTimeDefined: *mut bool,
+                    nextEventTime: *mut f64
+                );
+            }
+            ::fmi3_export::not_provided! {
+                M, "this FMU has no Event Mode (hasEventMode = false): it is in Step Mode from fmi3ExitInitializationMode on";
+                fmi3EnterStepMode();
+            }
+            ::fmi3_export::not_provided! {
+                M, "providesEvaluateDiscreteStates = false";
+                fmi3EvaluateDiscreteStates();
+            }
+            ::fmi3_export::not_provided! {
+                M, "this FMU has no structural parameters";
+                fmi3EnterConfigurationMode();
+                fmi3ExitConfigurationMode();
+            }
+            ::fmi3_export::not_provided! {
+                M, "providesPerElementDependencies = false (the dependencies are in modelDescription.xml)";
+                fmi3GetNumberOfVariableDependencies(vr: fmi3ValueReference, nDependencies: *mut size_t);
+                fmi3GetVariableDependencies(
+                    dependent: fmi3ValueReference,
+                    elementIndicesOfDependent: *mut size_t,
+                    independents: *mut fmi3ValueReference,
+                    elementIndicesOfIndependents: *mut size_t,
+                    dependencyKinds: *mut fmi3Enum,
+                    nDependencies: size_t
+                );
+            }
+            ::fmi3_export::not_provided! {
+                M, "this FMU has no clocks";
+                fmi3GetClock(vr: *const fmi3ValueReference, nvr: size_t, values: *mut fmi3Clock);
+                fmi3SetClock(vr: *const fmi3ValueReference, nvr: size_t, values: *const fmi3Clock);
+                fmi3GetIntervalDecimal(
+                    vr: *const fmi3ValueReference,
+                    nvr: size_t,
+                    intervals: *mut f64,
+                    qualifiers: *mut fmi3Enum
+                );
+                fmi3GetIntervalFraction(
+                    vr: *const fmi3ValueReference,
+                    nvr: size_t,
+                    counters: *mut u64,
+                    resolutions: *mut u64,
+                    qualifiers: *mut fmi3Enum
+                );
+                fmi3GetShiftDecimal(vr: *const fmi3ValueReference, nvr: size_t, shifts: *mut f64);
+                fmi3GetShiftFraction(
+                    vr: *const fmi3ValueReference,
+                    nvr: size_t,
+                    counters: *mut u64,
+                    resolutions: *mut u64
+                );
+                fmi3SetIntervalDecimal(vr: *const fmi3ValueReference, nvr: size_t, intervals: *const f64);
+                fmi3SetIntervalFraction(
+                    vr: *const fmi3ValueReference,
+                    nvr: size_t,
+                    counters: *const u64,
+                    resolutions: *const u64
+                );
+                fmi3SetShiftDecimal(vr: *const fmi3ValueReference, nvr: size_t, shifts: *const f64);
+                fmi3SetShiftFraction(
+                    vr: *const fmi3ValueReference,
+                    nvr: size_t,
+                    counters: *const u64,
+                    resolutions: *const u64
+                );
+            }
+            ::fmi3_export::not_provided! {
+                M, "this FMU implements Co-Simulation, not Scheduled Execution";
+                fmi3ActivateModelPartition(clockReference: fmi3ValueReference, activationTime: f64);
+            }
+            ::fmi3_export::not_provided! {
+                M, "this FMU implements Co-Simulation, not Model Exchange";
+                fmi3EnterContinuousTimeMode();
+                fmi3CompletedIntegratorStep(
+                    noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+                    enterEventMode: *mut bool,
+                    terminateSimulation: *mut bool
+                );
+                fmi3SetTime(time: f64);
+                fmi3SetContinuousStates(continuousStates: *const f64, nContinuousStates: size_t);
+                fmi3GetContinuousStateDerivatives(derivatives: *mut f64, nContinuousStates: size_t);
+                fmi3GetEventIndicators(eventIndicators: *mut f64, nEventIndicators: size_t);
+                fmi3GetContinuousStates(continuousStates: *mut f64, nContinuousStates: size_t);
+                fmi3GetNominalsOfContinuousStates(nominals: *mut f64, nContinuousStates: size_t);
+                fmi3GetNumberOfEventIndicators(nEventIndicators: *mut size_t);
+                fmi3GetNumberOfContinuousStates(nContinuousStates: *mut size_t);
+            }
         }
         pub use fmi3_entry_points::*;
+    };
+}
+
+/// Exports, for the model type `$m`, the functions of a capability the FMU does not have (given
+/// as `name(arguments);`): each answers fmi3Error with the message `$why` (for [`export_fmi3!`]).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! not_provided {
+    ($m:ty, $why:expr; $( $name:ident ( $( $arg:ident : $t:ty ),* ); )* ) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $name(
+                c: $crate::types::fmi3Instance,
+                $( $arg: $t ),*
+            ) -> $crate::types::fmi3Status {
+                let _ = ($( $arg, )*);
+                $crate::entry::not_provided::<$m>(c, stringify!($name), $why)
+            }
+        )*
+    };
+}
+
+/// Exports, for the model type `$m`, the getter and setter of each FMI 3.0 type (name, Rust type,
+/// the two functions) the FMU has no variable of: an error for any value reference (for
+/// [`export_fmi3!`]).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! no_such_type {
+    ($m:ty; $( $ty:ident $rust:ty, $get:ident $set:ident; )* ) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $get(
+                c: $crate::types::fmi3Instance,
+                vr: *const $crate::types::fmi3ValueReference,
+                nvr: $crate::libc::size_t,
+                values: *mut $rust,
+                nValues: $crate::libc::size_t,
+            ) -> $crate::types::fmi3Status {
+                let _ = (vr, values, nValues);
+                $crate::entry::no_such_type::<$m>(c, stringify!($get), stringify!($ty), nvr)
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn $set(
+                c: $crate::types::fmi3Instance,
+                vr: *const $crate::types::fmi3ValueReference,
+                nvr: $crate::libc::size_t,
+                values: *const $rust,
+                nValues: $crate::libc::size_t,
+            ) -> $crate::types::fmi3Status {
+                let _ = (vr, values, nValues);
+                $crate::entry::no_such_type::<$m>(c, stringify!($set), stringify!($ty), nvr)
+            }
+        )*
     };
 }
