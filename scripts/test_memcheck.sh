@@ -34,7 +34,7 @@ HV_FUZZ_SEEDS=1,2 HV_FUZZ_CALLS=$HV_FUZZ_CALLS "${vg[@]}" "$fuzz" --test-threads
   ref_fmi2_fuzzed_call_sequences_keep_the_invariants ref_fmi2_instantiate_free_cycles
 fuzz3=$(cargo test --release --test fuzz_fmi3 --no-run --message-format=json 2>/dev/null \
   | sed -n 's/.*"executable":"\([^"]*fuzz_fmi3[^"]*\)".*/\1/p' | tail -1)
-echo "== memcheck: FMI 3.0 fuzzer (seed 1; ${HV_FUZZ3_CALLS:=3000} calls)"
+echo "== memcheck: FMI 3.0 fuzzer (seed 1; ${HV_FUZZ3_CALLS:=10000} calls)"
 HV_FUZZ_SEEDS=1 HV_FUZZ_CALLS=$HV_FUZZ3_CALLS "${vg[@]}" "$fuzz3" --test-threads=1 -q \
   ref_fmi3_fuzzed_call_sequences_keep_the_invariants
 echo "memcheck: 0 errors, nothing definitely lost"

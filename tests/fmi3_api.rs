@@ -1,7 +1,7 @@
 //! The FMI 3.0 entry points of the vehicle, in-process through the C ABI (and, cross-compiled,
 //! under wine: scripts/test_wine.sh). Expected behaviour from the FMI 3.0 standard (Modelica
-//! Association, "Functional Mock-up Interface Specification", version 3.0, 2022: section 4.2.4
-//! for the Co-Simulation state machine, 2.2.6 for arrays and getters, 2.2.10 for the
+//! Association, "Functional Mock-up Interface Specification", version 3.0, 2022: section 4.2
+//! for the Co-Simulation state machine, 2.2.7 for arrays and getters, 2.2.12 for the
 //! derivatives) and, for values, from the FMI 2.0 face of the same model (bit for bit).
 
 mod support;
@@ -32,7 +32,7 @@ fn outputs3() -> (Vec<u32>, usize, Vec<u32>) {
     (vrs3, n, vrs2)
 }
 
-/// FMI 3.0 sections 4.2.1 and 4.2.4: fmi3DoStep never returns early, reports the time it
+/// FMI 3.0 sections 4.1.3 (early return) and 4.2.1 (Step Mode): fmi3DoStep never returns early, reports the time it
 /// reached, and the independent variable `time` reads the FMU's time.
 #[test]
 fn ref_fmi3_steps_report_time_and_never_return_early() {
@@ -91,7 +91,7 @@ fn regress_fmi3_steps_equal_fmi2_bit_for_bit() {
     }
 }
 
-/// FMI 3.0 section 4.2.4 without Event Mode, and 2.2.6: what this FMU does not have answers
+/// FMI 3.0 section 4.2 without Event Mode, and 2.2.7: what this FMU does not have answers
 /// fmi3Error with a message, and changes nothing.
 #[test]
 fn ref_fmi3_missing_capabilities_and_bad_calls_are_errors() {
@@ -182,7 +182,7 @@ fn ref_fmi3_missing_capabilities_and_bad_calls_are_errors() {
     assert!(me.is_null());
 }
 
-/// The adjoint is the transpose of the directional derivative (FMI 3.0 section 2.2.10):
+/// The adjoint is the transpose of the directional derivative (FMI 3.0 section 2.2.12):
 /// v^T (J u) = (J^T v)^T u for any seeds u, v. The two sides sum the same Jacobian entries in
 /// another order: equal to round-off (1e-9 relative).
 #[test]
@@ -235,7 +235,7 @@ fn analytic_fmi3_adjoint_is_the_transpose_of_the_directional_derivative() {
     );
 }
 
-/// FMI 3.0 section 2.2.7 (FMU state): a state taken, serialized, deserialized and set again
+/// FMI 3.0 section 2.2.7.4 (FMU state): a state taken, serialized, deserialized and set again
 /// replays the same steps bit for bit.
 #[test]
 fn ref_fmi3_serialized_state_replays_bit_for_bit() {

@@ -5,7 +5,7 @@
 //! the capabilities this FMU does not have; FMU states saved, serialized, bit-flipped and
 //! restored.
 //!
-//! Invariants checked after every call (`ref_fmi3_*`: FMI 3.0, section 4.2.4, the Co-Simulation
+//! Invariants checked after every call (`ref_fmi3_*`: FMI 3.0, section 4.2, the Co-Simulation
 //! state machine without Event Mode):
 //! - no crash, and no panic reaching the boundary (fmi3Fatal is never returned);
 //! - every non-OK status comes with a logged message;
@@ -45,7 +45,7 @@ enum St {
 
 use St::*;
 
-/// The states in which each kind of call is legal (FMI 3.0 section 4.2.4).
+/// The states in which each kind of call is legal (FMI 3.0 section 4.2).
 fn legal(call: &str, s: St) -> bool {
     match call {
         "enter_init" => s == Instantiated,
@@ -319,6 +319,9 @@ fn env_or<T: std::str::FromStr>(key: &str, default: T) -> T {
         .unwrap_or(default)
 }
 
+/// FMI 3.0 section 4.2: random call sequences keep the invariants of the module (no fatal status,
+/// a message with every non-OK status, illegal calls refused exactly as the state machine says,
+/// finite Float64 reads).
 #[test]
 fn ref_fmi3_fuzzed_call_sequences_keep_the_invariants() {
     let calls = env_or("HV_FUZZ_CALLS", DEFAULT_CALLS);

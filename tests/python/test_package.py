@@ -3,6 +3,8 @@ FMU at most 4 MB), the manual as documentation/, exported symbols, fmpy's valida
 variable of the XML through the C API, and fmpy.simulate_fmu of the default experiment."""
 
 import math
+import pathlib
+import re
 import shutil
 import struct
 import subprocess
@@ -14,6 +16,14 @@ import capi
 
 #: The functions of the FMI 2.0 standard, common and Co-Simulation (fmi2Functions.h).
 FMI2_CS_FUNCTIONS = sorted(capi.SIGNATURES)
+
+
+def fmi3_functions():
+    """The functions of FMI 3.0's fmi3Functions.h, as the project's FMI 3.0 C importer
+    (tests/c/fmi3_loader.c) lists and resolves them."""
+    text = (pathlib.Path(__file__).resolve().parent.parent / "c" / "fmi3_loader.c").read_text()
+    table = text[text.index("NAMES[] = {") : text.index("};", text.index("NAMES[] = {"))]
+    return sorted(re.findall(r'"(fmi3\w+)"', table))
 
 
 def test_fmi2_function_list_is_the_standards():
@@ -121,7 +131,13 @@ def test_both_binaries_are_stripped(fmu_path):
     assert not [n for n in pe if n.startswith(".debug")], pe
 
 
-def test_shared_library_exports_exactly_the_fmi2_symbols(so_path):
+def test_fmi3_function_list_is_the_standards():
+    # FMI 3.0 fmi3Functions.h: 64 common and Co-Simulation functions, 10 of Model Exchange and
+    # fmi3ActivateModelPartition of Scheduled Execution (answering that they are not provided).
+    assert len(fmi3_functions()) == len(set(fmi3_functions())) == 75
+
+
+def test_shared_library_exports_exactly_the_fmi2_and_fmi3_symbols(so_path):
     nm = shutil.which("nm")
     if nm is None:
         pytest.fail("nm (binutils) is required by this test")
@@ -130,7 +146,7 @@ def test_shared_library_exports_exactly_the_fmi2_symbols(so_path):
     exported = sorted(
         line.split()[-1] for line in out.splitlines() if len(line.split()) == 3 and line.split()[1] in "TtDdBbRrVvWwi"
     )
-    assert exported == FMI2_CS_FUNCTIONS
+    assert exported == sorted(FMI2_CS_FUNCTIONS + fmi3_functions())
 
 
 def test_types_platform_and_version(lib):

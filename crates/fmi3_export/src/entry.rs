@@ -6,7 +6,7 @@
 //!
 //! The FMI 3.0 state machine of a Co-Simulation FMU without Event Mode (hasEventMode = false;
 //! Modelica Association, "Functional Mock-up Interface Specification", version 3.0, 2022, section
-//! 4.2.4) is FMI 2.0's with Step Mode in the place of stepComplete: Instantiated,
+//! 4.2) is FMI 2.0's with Step Mode in the place of stepComplete: Instantiated,
 //! Initialization Mode, Step Mode, Terminated, the error states; a step that stops the model
 //! (fmi3Discard with terminateSimulation) leaves only Terminate, the getters and the FMU state.
 //!

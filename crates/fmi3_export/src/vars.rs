@@ -123,7 +123,7 @@ mod tests {
         },
     ];
 
-    /// FMI 3.0 section 2.2.6.2: an array's value reference stands for all its elements, in
+    /// FMI 3.0 section 2.2.7.1: an array's value reference stands for all its elements, in
     /// order; references of another type or unknown ones are refused.
     #[test]
     fn ref_fmi3_array_references_expand_to_their_elements() {
