@@ -8,6 +8,7 @@
 //! yet heated. With constant conductivities it is the series-resistance solution
 //! `q = (T_w - T_in) / sum(d_i / k_i)`.
 
+use super::material::{LinearPiece, Material};
 use super::{SurfaceHeating, Thermal, ThermalState};
 use crate::model::error::{ModelError, ModelResult};
 
@@ -55,11 +56,12 @@ impl Thermal {
 
     /// The surface temperature of the steady profile at station `i` and the profile in `temps`.
     /// The unknown is the flux `q`: marching outward from the inner face at `T_in` gives the
-    /// surface temperature `T_w(q)` that drives it through the wall (increasing in `q`), and the
-    /// balance `g(q) = q_net(T_w(q)) - q` falls monotonically, from `q_net(T_in)` at `q = 0` to
-    /// below zero at `q = q_net(T_in)`; the secant method from the flux of the wall as it
-    /// stands (`guess_k` its surface), in a bracket that every evaluation narrows (a secant point
-    /// outside it is replaced by the bracket's midpoint).
+    /// surface temperature `T_w(q)` that drives it through the wall (increasing in `q`) and its
+    /// derivative, and the balance `g(q) = q_net(T_w(q)) - q` falls monotonically, from
+    /// `q_net(T_in)` at `q = 0` to below zero at `q = q_net(T_in)`; Newton's method
+    /// (`g' = q_net'(T_w) T_w'(q) - 1`, the heating's derivative differenced) from the flux of the
+    /// wall as it stands (`guess` its surface and next node), in a bracket that every evaluation
+    /// narrows (a step outside it is replaced by the bracket's midpoint).
     fn solve_steady(
         &self,
         i: usize,
@@ -69,13 +71,6 @@ impl Thermal {
         temps: &mut [f64],
     ) -> ModelResult<f64> {
         let t_max = self.params.max_wall_temperature_k;
-        // (a surface beyond the wall's range is read at its end: q_net is monotonic, so the
-        // balance keeps its sign and the search moves back into the range)
-        let balance = |q: f64, temps: &mut [f64]| -> ModelResult<(f64, f64)> {
-            let t_w = self.march_out(t_inner_k, q, temps);
-            let t_read = t_w.clamp(1.0, t_max);
-            Ok((self.net_flux_at(i, t_read, heating)? - q, t_w))
-        };
         if self.net_flux_at(i, t_max, heating)? > 0.0 {
             return Err(ModelError::Envelope(format!(
                 "thermal station {i}: no steady wall: the heating exceeds what the surface \
@@ -84,7 +79,7 @@ impl Thermal {
         }
         let q_in = self.net_flux_at(i, t_inner_k, heating)?;
         if q_in == 0.0 {
-            return Ok(balance(0.0, temps)?.1);
+            return Ok(self.march_out(t_inner_k, 0.0, temps).0);
         }
         // the root lies between 0 and q_in, of either sign
         let (mut lo, mut hi) = (q_in.min(0.0), q_in.max(0.0));
@@ -95,7 +90,7 @@ impl Thermal {
         let q_guess = g01 * (t0 - t1);
         // else the linearised balance about T_in: q_in = q + H R q with the wall's resistance
         // R at T_in and the surface's loss coefficient H = -dq_net/dT there
-        let mut x0 = if q_guess > lo && q_guess < hi {
+        let mut q = if q_guess > lo && q_guess < hi {
             q_guess
         } else {
             let dt = 1e-3 * t_inner_k;
@@ -108,50 +103,42 @@ impl Thermal {
                 0.5 * (lo + hi)
             }
         };
-        let narrow = |q: f64, g: f64, lo: &mut f64, hi: &mut f64| {
-            if g > 0.0 {
-                *lo = q;
-            } else {
-                *hi = q;
-            }
-        };
-        let (mut f0, mut t_w) = balance(x0, temps)?;
-        narrow(x0, f0, &mut lo, &mut hi);
-        // the first step Newton's: g' = -(1 + H R), with the surface's loss coefficient
-        // H = -dq_net/dT at T_w(x0) and the wall's resistance R = (T_w - T_in) / q there
-        let dt = 1e-6 * t_w;
-        let h = -(self.net_flux_at(i, (t_w + dt).min(t_max), heating)?
-            - self.net_flux_at(i, t_w.min(t_max), heating)?)
-            / dt;
-        let r = if x0 != 0.0 {
-            (t_w - t_inner_k) / x0
-        } else {
-            0.0
-        };
-        let slope = 1.0 + (h * r).max(0.0);
-        let mut x1 = (x0 + f0 / if slope.is_finite() { slope } else { 1.0 }).clamp(lo, hi);
         let q_tol = SURFACE_TOL_K * g01.max(1e-3);
+        let mut t_w = t_inner_k;
         for _ in 0..SURFACE_ITERATIONS {
-            if f0 == 0.0 {
-                return Ok(balance(x0, temps)?.1);
+            let (t, dtw_dq) = self.march_out(t_inner_k, q, temps);
+            t_w = t;
+            // (a surface beyond the wall's range is read at its end: q_net is monotonic, so
+            // the balance keeps its sign and the search moves back into the range)
+            let t_read = t_w.clamp(1.0, t_max);
+            let q_net = self.net_flux_at(i, t_read, heating)?;
+            let g = q_net - q;
+            if g > 0.0 {
+                lo = q;
+            } else {
+                hi = q;
             }
-            let (f1, t1) = balance(x1, temps)?;
-            t_w = t1;
-            narrow(x1, f1, &mut lo, &mut hi);
-            if f1.abs() <= q_tol || (x1 - x0).abs() <= q_tol || hi - lo <= q_tol {
+            if g.abs() <= q_tol || hi - lo <= q_tol {
                 return Ok(t_w);
             }
-            let secant = if f1 != f0 {
-                x1 - f1 * (x1 - x0) / (f1 - f0)
+            // (read at the range's end, the balance's slope in q is -1)
+            let slope = if t_read == t_w {
+                let dt = 1e-6 * t_read;
+                let dq_net_dt = (q_net - self.net_flux_at(i, t_read - dt, heating)?) / dt;
+                dq_net_dt * dtw_dq - 1.0
             } else {
-                f64::NAN
+                -1.0
             };
-            let x2 = if secant > lo && secant < hi {
-                secant
+            let newton = q - g / slope;
+            let next = if slope < 0.0 && newton > lo && newton < hi {
+                newton
             } else {
                 0.5 * (lo + hi)
             };
-            (x0, f0, x1) = (x1, f1, x2);
+            if (next - q).abs() <= q_tol {
+                return Ok(self.march_out(t_inner_k, next, temps).0);
+            }
+            q = next;
         }
         Err(ModelError::NoConvergence(format!(
             "thermal station {i}: the steady wall did not converge (last surface {t_w} K, flux \
@@ -236,25 +223,34 @@ impl Thermal {
 
     /// The node temperatures that carry the flux `q` (W/m^2, inward) from the surface to the
     /// inner face at `t_in_k` (K), marching outward from that face, into `temps`; returns the
-    /// surface temperature (K). Each node's temperature solves
-    /// `q = (T_a - T_b) / (d_a / k(T_a) + d_b / k(T_b))` for the outer node `T_a` given the
-    /// inner `T_b` (and the inner face's half cell for the innermost node): see [`node_outward`].
-    fn march_out(&self, t_in_k: f64, q: f64, temps: &mut [f64]) -> f64 {
+    /// surface temperature (K) and its derivative in `q` (m^2 K/W). Each node's temperature
+    /// solves `q = (T_a - T_b) / (d_a / k(T_a) + d_b / k(T_b))` for the outer node `T_a` given the
+    /// inner `T_b` (and the inner face's half cell for the innermost node): see
+    /// [`node_outward`]; its derivative follows from differentiating that equation.
+    fn march_out(&self, t_in_k: f64, q: f64, temps: &mut [f64]) -> (f64, f64) {
         let layup = self.layup();
         let cells = layup.cells();
         let n = cells.len();
         // the inner face, then each node from the innermost out: the resistance already known
-        // (the inner cell's half, at its temperature) and the outer node's own half
-        let mut t = t_in_k;
-        let mut r_known = 0.0;
+        // (the inner cell's half, at its temperature) and the outer node's own half, and
+        // their derivatives in q
+        let (mut t, mut dt) = (t_in_k, 0.0);
+        let (mut r_known, mut dr) = (0.0, 0.0);
         for j in (0..n).rev() {
             let c = &cells[j];
             let mat = layup.material_of(c);
-            t = node_outward(mat, t + q * r_known, q * c.d_in_m);
+            let base = t + q * r_known;
+            let dbase = dt + r_known + q * dr;
+            let (ta, piece) = node_outward(mat, base, q * c.d_in_m);
+            let k = piece.at(ta);
+            // (T_a - base) k(T_a) = q d_in, differentiated in q
+            dt = (c.d_in_m + dbase * k) / (k + (ta - base) * piece.slope);
+            t = ta;
             temps[j] = t;
-            r_known = c.d_out_m / mat.k_w_m_k(t);
+            r_known = c.d_out_m / k;
+            dr = -r_known * piece.slope / k * dt;
         }
-        t
+        (t, dt)
     }
 }
 
@@ -270,9 +266,10 @@ const NODE_PIECES: usize = 16;
 /// piece; otherwise the piece that holds it is tried next. A root no piece holds (a
 /// conductivity falling so steeply that `(T - c) k(T)` is not monotonic) is found by the
 /// secant method on the fixed point `T = c + qd / k(T)`.
-fn node_outward(mat: &super::material::Material, c: f64, qd: f64) -> f64 {
+/// Returns the temperature and the table's piece that holds it.
+fn node_outward(mat: &Material, c: f64, qd: f64) -> (f64, LinearPiece) {
     if qd == 0.0 {
-        return c;
+        return (c, mat.conductivity_piece(c));
     }
     let mut guess = c + qd / mat.k_w_m_k(c);
     for _ in 0..NODE_PIECES {
@@ -283,12 +280,16 @@ fn node_outward(mat: &super::material::Material, c: f64, qd: f64) -> f64 {
             break;
         }
         let t = c + 2.0 * qd / (k_c + disc.sqrt());
-        if p.holds(t) || !t.is_finite() {
-            return t;
+        if p.holds(t) {
+            return (t, p);
+        }
+        if !t.is_finite() {
+            break;
         }
         guess = t;
     }
-    node_outward_secant(mat, c, qd)
+    let t = node_outward_secant(mat, c, qd);
+    (t, mat.conductivity_piece(t))
 }
 
 /// Secant iterations of the fallback in [`node_outward`], and the relative step below which
@@ -297,7 +298,7 @@ const FACE_ITERATIONS: usize = 60;
 const FACE_REL_TOL: f64 = 1e-12;
 
 /// [`node_outward`] by the secant method on the fixed point `T = c + qd / k(T)`, from `c`.
-fn node_outward_secant(mat: &super::material::Material, c: f64, qd: f64) -> f64 {
+fn node_outward_secant(mat: &Material, c: f64, qd: f64) -> f64 {
     let phi = |ta: f64| c + qd / mat.k_w_m_k(ta);
     let (mut t0, mut t1) = (c, phi(c));
     let (mut g0, mut g1) = (t1 - t0, phi(t1) - t1);
@@ -316,7 +317,7 @@ fn node_outward_secant(mat: &super::material::Material, c: f64, qd: f64) -> f64 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::thermal::material::{Material, PiecewiseLinear};
+    use crate::model::thermal::material::PiecewiseLinear;
 
     /// A conductivity rising, then falling, then flat beyond its table (W/(m K) against K).
     fn material() -> Material {
@@ -335,7 +336,8 @@ mod tests {
         let mat = material();
         for c in [200.0, 310.0, 650.0, 1400.0, 1800.0] {
             for qd in [-60.0, -5.0, -0.01, 0.0, 0.01, 5.0, 60.0, 400.0] {
-                let t = node_outward(&mat, c, qd);
+                let (t, piece) = node_outward(&mat, c, qd);
+                assert!(piece.holds(t) && piece.at(t) == mat.k_w_m_k(t));
                 let residual = (t - c) * mat.k_w_m_k(t) - qd;
                 assert!(
                     residual.abs() <= REL_TOL * qd.abs().max(1.0) * 10.0,
@@ -347,6 +349,26 @@ mod tests {
                     "c {c} qd {qd}: exact {t}, secant {secant}"
                 );
             }
+        }
+    }
+
+    /// The march's derivative of the surface temperature in the flux equals a central
+    /// difference of the march (the default TPS, a flux either way). The step is a millionth of
+    /// the flux: the surface is piecewise smooth in q (each node's conductivity table has
+    /// corners), and a wider step crosses a corner at 500 W/m^2 (0.4 % off at 1e-4); the
+    /// difference's round-off is then about 1e-10 relative.
+    #[test]
+    fn analytic_march_derivative_matches_its_difference() {
+        use crate::model::config::{parse, DEFAULT_VEHICLE_JSON};
+        let th = Thermal::from_config(&parse(DEFAULT_VEHICLE_JSON).unwrap()).unwrap();
+        let mut temps = vec![0.0; th.nodes_per_station()];
+        for q in [-2e3, 5e2, 4e3, 2e4] {
+            let (_, d) = th.march_out(300.0, q, &mut temps);
+            let h = 1e-6 * f64::abs(q);
+            let (tp, _) = th.march_out(300.0, q + h, &mut temps);
+            let (tm, _) = th.march_out(300.0, q - h, &mut temps);
+            let fd = (tp - tm) / (2.0 * h);
+            assert!((d / fd - 1.0).abs() < 1e-6, "q {q}: {d} against {fd}");
         }
     }
 }
