@@ -63,7 +63,7 @@ fn ref_fmi3_steps_report_time_and_never_return_early() {
 /// FMI 2.0 faces gives every Real output bit for bit equal at every communication point
 /// (arrays element by element).
 #[test]
-fn regress_fmi3_steps_equal_fmi2_bit_for_bit() {
+fn repeat_fmi3_steps_equal_fmi2_bit_for_bit() {
     let (vrs3, n, vrs2) = outputs3();
     let mut f3 = Fmu3::instantiate("three").expect("fmi3 instance");
     let mut f2 = Fmu::instantiate("two", Some(&fmu::resource_uri())).expect("fmi2 instance");

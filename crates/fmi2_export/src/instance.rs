@@ -20,11 +20,19 @@ pub enum Api {
 }
 
 impl Api {
-    /// The C name of the function `f` (`DoStep` -> `fmi2DoStep`).
+    /// The C name of the function `f` (`DoStep` -> `fmi2DoStep`), for messages.
     fn name(self, f: &str) -> String {
         match self {
             Api::Fmi2 => format!("fmi2{f}"),
             Api::Fmi3 => format!("fmi3{f}"),
+        }
+    }
+
+    /// The name of the step function (no allocation: a step allocates nothing).
+    fn do_step(self) -> &'static str {
+        match self {
+            Api::Fmi2 => "fmi2DoStep",
+            Api::Fmi3 => "fmi3DoStep",
         }
     }
 }
@@ -194,7 +202,7 @@ impl<M: Model> Instance<M> {
     /// end, or, when the model stopped, to its last good time with fmi2Terminated set and the
     /// state machine in stepFailed (fmi2Discard).
     pub fn do_step(&mut self, t_c: f64, h: f64) -> fmi2Status {
-        let f = self.api.name("DoStep");
+        let f = self.api.do_step();
         if let Err(e) = self.phase.clock.check_step(t_c, h) {
             return self.err(&format!("{f}: {e}"));
         }
