@@ -2,6 +2,7 @@
 //! FMI 2.0 Co-Simulation interface.
 //!
 //! * [`model`] holds the physics: pure Rust, no FFI, no I/O.
+//! * [`numerics`] holds the integrators, which know nothing of the vehicle.
 //! * `fmi2` (private) holds the C entry points (`fmi2_export::export_fmi2!`'s, the only `unsafe`).
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
@@ -9,3 +10,4 @@
 #[doc(hidden)]
 pub mod fmi2;
 pub mod model;
+pub mod numerics;

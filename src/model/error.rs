@@ -1,6 +1,7 @@
 //! The one error type of the physics. The model never panics on bad input; it says which regime
 //! it left and why.
 
+use crate::numerics::NumericsError;
 use std::fmt;
 
 /// Why a model evaluation could not produce a valid result.
@@ -81,6 +82,19 @@ impl fmt::Display for ModelError {
 }
 
 impl std::error::Error for ModelError {}
+
+/// An integrator's failure as the model reports it: a non-finite state leaves the envelope, a
+/// collapsed step or non-finite matrix functions are a failure to converge.
+impl From<NumericsError> for ModelError {
+    fn from(e: NumericsError) -> ModelError {
+        match e {
+            NumericsError::NonFinite { .. } => ModelError::Envelope(e.to_string()),
+            NumericsError::StepBelowMinimum { .. } | NumericsError::PhiNotFinite => {
+                ModelError::NoConvergence(e.to_string())
+            }
+        }
+    }
+}
 
 /// Result alias of the physics.
 pub type ModelResult<T> = Result<T, ModelError>;

@@ -7,7 +7,6 @@ pub mod actuation;
 pub mod control;
 pub mod coupling;
 pub mod disturbances;
-pub mod exponential;
 pub mod integrator;
 pub mod linearize;
 pub mod options;

@@ -3,8 +3,8 @@
 
 use super::Scenario;
 use crate::model::aero::PistonTheory;
-use crate::model::dynamics::RungeKutta;
 use crate::model::error::{ModelError, ModelResult};
+use crate::numerics::runge_kutta::RungeKutta;
 
 /// Most integrator sub-steps one communication step may take: 1e7 (28 simulated hours at the
 /// default 0.01 s step, about an hour of computing). The FMU layer quotes it in its message.

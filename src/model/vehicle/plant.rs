@@ -21,12 +21,12 @@ use crate::model::atmosphere::{us76, Atmosphere};
 use crate::model::dynamics::{rigid_derivatives, rigid_index, Loads, RigidState, RIGID_STATES};
 use crate::model::error::{ModelError, ModelResult};
 use crate::model::flow::FlowState;
-use crate::model::numeric::same_bits;
 use crate::model::propulsion::{Engine, EngineGeometry, EngineInputs, EngineOutputs, DUCT_STATES};
 use crate::model::structure::{
     MassProperties, ModalDeformation, Modes, Structure, TemperatureProfile,
 };
 use crate::model::thermal::Thermal;
+use crate::numerics::same_bits;
 
 /// The immutable models of the vehicle, built once from the configuration.
 #[derive(Debug, Clone)]

@@ -9,7 +9,7 @@
 //! | the derivative of the coupled vehicle | [`super::plant`] |
 //! | controls: trim + autopilot + inputs, saturations | [`super::control`] |
 //! | the trim problem | [`super::trim`] |
-//! | integrators | [`super::integrator`] |
+//! | the integrator the scenario chose | [`super::integrator`] (over [`crate::numerics`]) |
 //! | slow submodels and their coupling | [`super::coupling`] |
 //! | outputs | [`super::outputs`] |
 //! | the dynamic state and its saved fields | [`super::state`] |
@@ -25,7 +25,9 @@ use super::control::{
 };
 use super::coupling::SlowModels;
 use super::disturbances::Disturbances;
-use super::integrator::{FastState, IntegratorWork, StepFailure, EVENT_TIME_REL_TOL};
+use super::integrator::{
+    flight_condition_drifted, FastState, IntegratorWork, StepFailure, EVENT_TIME_REL_TOL,
+};
 use super::linearize::{self, Linearization};
 use super::options::Options;
 use super::outputs::OutputSources;
@@ -37,7 +39,7 @@ use crate::model::aero::body_velocity;
 use crate::model::constants::K_PER_DEG_R;
 use crate::model::dynamics::{RigidState, RIGID_STATES};
 use crate::model::error::{ModelError, ModelResult};
-use crate::model::numeric::same_bits;
+use crate::numerics::{same_bits, RightHandSide};
 use serde::Deserialize;
 
 /// Severity of a message the simulation wants the FMU to log.
@@ -78,7 +80,7 @@ struct Workspace {
     first_inputs: Option<Inputs>,
     /// dx/dt at the current state with the inputs of the integrator's history
     /// (`state.step_inputs`), when `held_valid`: what an input change at the next step shifts
-    /// the history by (see [`super::exponential::EtdState::shift_history`]).
+    /// the history by (see [`crate::numerics::exponential::EtdState::shift_history`]).
     held_dx: Vec<f64>,
     held_valid: bool,
 }
@@ -127,6 +129,24 @@ impl Rhs<'_> {
         dx[l.v_integral()] = applied.integrator_rates[0];
         dx[l.h_integral()] = applied.integrator_rates[1];
         Ok((detail, applied))
+    }
+}
+
+/// The right-hand side with its scratch, as the integrators call it.
+struct Derivative<'r, 'a> {
+    rhs: &'r Rhs<'a>,
+    scratch: &'r mut Scratch,
+}
+
+impl RightHandSide for Derivative<'_, '_> {
+    type Error = ModelError;
+
+    fn derivative(&mut self, t_s: f64, x: &[f64], dx: &mut [f64]) -> ModelResult<()> {
+        self.rhs.eval(t_s, x, dx, self.scratch).map(|_| ())
+    }
+
+    fn linearization_drifted(&self, x: &[f64], x_ref: &[f64]) -> bool {
+        flight_condition_drifted(x, x_ref)
     }
 }
 
@@ -536,14 +556,17 @@ impl Simulation {
         self.ws.held_valid = false;
         let first = cached.then_some(self.ws.first_dx.as_slice());
         let rhs = rhs!(self, inputs);
-        let scratch = &mut self.ws.scratch;
+        let mut f = Derivative {
+            rhs: &rhs,
+            scratch: &mut self.ws.scratch,
+        };
         self.options.integrator.advance(
             self.options.step_s,
             t_b,
             &mut self.state.fast,
             first,
             &mut self.ws.integrator,
-            |t, x, dx| rhs.eval(t, x, dx, scratch).map(|_| ()),
+            &mut f,
         )
     }
 

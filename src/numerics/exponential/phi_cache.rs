@@ -4,8 +4,7 @@
 //! only when no slot holds that step (least recently used replaced).
 
 use super::phi;
-use crate::model::error::{ModelError, ModelResult};
-use crate::model::numeric::same_bits;
+use crate::numerics::{same_bits, NumericsError};
 
 /// Step sizes whose phi functions are kept.
 const PHI_SLOTS: usize = 4;
@@ -43,7 +42,13 @@ impl PhiSlots {
     /// phi1(hL), phi2(hL), phi3(hL) for the n x n L `l` (row-major) tagged `l_tag` (the same
     /// non-zero tag: the same contents; 0: unknown), column-major ([`phi::phi_functions_into`]
     /// of (hL)^T), computed when no slot holds them.
-    pub fn ensure(&mut self, h: f64, l: &[f64], l_tag: u64, n: usize) -> ModelResult<[&[f64]; 3]> {
+    pub fn ensure(
+        &mut self,
+        h: f64,
+        l: &[f64],
+        l_tag: u64,
+        n: usize,
+    ) -> Result<[&[f64]; 3], NumericsError> {
         let nn = n * n;
         if self.slots.len() != PHI_SLOTS || self.slots.iter().any(|s| s.p1.capacity() < nn) {
             // all slots at full size at once (no allocation in later steps)
@@ -84,7 +89,7 @@ impl PhiSlots {
     }
 
     /// Computes the phi functions of h L into slot `k`.
-    fn compute(&mut self, h: f64, l: &[f64], n: usize, k: usize) -> ModelResult<()> {
+    fn compute(&mut self, h: f64, l: &[f64], n: usize, k: usize) -> Result<(), NumericsError> {
         self.hl_t.resize(n * n, 0.0);
         for (j, row) in l.chunks_exact(n).enumerate() {
             for (i, v) in row.iter().enumerate() {
@@ -99,9 +104,7 @@ impl PhiSlots {
                 .iter()
                 .all(|p| p.iter().all(|v| v.is_finite()));
         if !finite {
-            return Err(ModelError::NoConvergence(
-                "exponential integrator: phi functions of the Jacobian are not finite".into(),
-            ));
+            return Err(NumericsError::PhiNotFinite);
         }
         for (to, from) in [
             (&mut slot.p1, &w.p1),

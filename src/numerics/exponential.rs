@@ -1,10 +1,10 @@
-//! Exponential time differencing (Cox and Matthews, J. Comput. Phys. 176, 2002) for the coupled
-//! vehicle: dx/dt = f(x) is split as L x + N(x) with L a Jacobian of f, and the linear part is
+//! Exponential time differencing (Cox and Matthews, J. Comput. Phys. 176, 2002): dx/dt = f(x)
+//! is split as L x + N(x) with L a Jacobian of f, and the linear part is
 //! integrated exactly through the matrix functions phi_k(hL) (phi1(z) = (e^z - 1)/z,
-//! phi2(z) = (e^z - 1 - z)/z^2, phi3(z) = (e^z - 1 - z - z^2/2)/z^3). The structural modes and
-//! the millisecond duct volume of the dynamic engine are stiff but nearly linear, so their
-//! stiffness sits in L and does not bound the step; the step is set by the accuracy of the
-//! slow, nonlinear rest.
+//! phi2(z) = (e^z - 1 - z)/z^2, phi3(z) = (e^z - 1 - z - z^2/2)/z^3). Stiff but nearly linear
+//! parts of f (a flexible vehicle's structural modes, a fast duct volume) have their stiffness in
+//! L, where it does not bound the step; the step is set by the accuracy of the slow, nonlinear
+//! rest.
 //!
 //! The scheme is the exponential Adams method (Beylkin, Keiser and Vozovoi, J. Comput. Phys.
 //! 147, 1998; Hochbruck and Ostermann, Acta Numerica 19, 2010, sec. 2.5): N along the step is
@@ -34,22 +34,18 @@
 //!
 //! All are exact for linear f; ETD3 is of order 3, the others of order 2, for any L. L is the
 //! finite-difference Jacobian at the point where it was last refreshed: at the start, after the
-//! modes were re-solved, and when the flight condition has drifted (airspeed by 1 %, altitude
-//! by 500 m) since. A discontinuity of f (an input, the TPS update) must end the history: a
-//! difference across it would enter as an O(h) error.
+//! caller marked it stale (the stiff frequencies moved), and when the right-hand side says the
+//! state has drifted from that point ([`super::RightHandSide::linearization_drifted`]). A
+//! discontinuity of f (an input, a slow-model update) must end the history: a difference across
+//! it would enter as an O(h) error.
 
-use crate::model::dynamics::rigid_index;
-use crate::model::error::ModelResult;
+use super::RightHandSide;
 
 mod phi;
 mod phi_cache;
 
-/// Relative airspeed change after which L is refreshed.
-pub const REFRESH_AIRSPEED_REL: f64 = 0.01;
 /// Relative change of a modal frequency after which L is refreshed.
 pub const REFRESH_OMEGA_REL: f64 = 2e-3;
-/// Altitude change (m) after which L is refreshed.
-pub const REFRESH_ALTITUDE_M: f64 = 500.0;
 /// Steps closer than this fraction are the same step (the difference is round-off of the
 /// communication times; the state moves by the derivative times this fraction of a step).
 pub const STEP_REL_TOL: f64 = 1e-12;
@@ -163,8 +159,8 @@ pub struct EtdState {
     pub x_prev3: Vec<f64>,
     pub f_prev3: Vec<f64>,
     pub h_prev3: f64,
-    /// The error-controlled steps' level k (steps of about `integrator_step` 2^k) and the
-    /// steps taken at it since it last changed (see [`super::integrator`]).
+    /// The error-controlled steps' level k (steps of about `h0 2^k`) and the steps taken at it
+    /// since it last changed (see [`super::stepping`]).
     pub level: u64,
     pub level_steps: u64,
     /// The modal frequencies (rad/s) L was last marked stale for (set by the caller; see
@@ -401,24 +397,24 @@ impl EtdState {
         })
     }
 
-    fn needs_refresh(&self, x: &[f64]) -> bool {
+    /// Whether L must be recomputed at `x`: marked stale, sized for another state, or drifted
+    /// from `x_ref` as far as the right-hand side says matters.
+    fn needs_refresh(&self, x: &[f64], f: &impl RightHandSide) -> bool {
         if self.stale || self.l.len() != x.len() * x.len() || self.x_ref.len() != x.len() {
             return true;
         }
-        let (v, v0) = (x[rigid_index::V], self.x_ref[rigid_index::V]);
-        let (h, h0) = (x[rigid_index::H], self.x_ref[rigid_index::H]);
-        (v - v0).abs() > REFRESH_AIRSPEED_REL * v0.abs() || (h - h0).abs() > REFRESH_ALTITUDE_M
+        f.linearization_drifted(x, &self.x_ref)
     }
 
     /// Recomputes L at `x` (with `fx` = f(t, x)) by forward differences of `f` at the time `t`.
-    fn refresh(
+    fn refresh<R: RightHandSide>(
         &mut self,
         t: f64,
         x: &[f64],
         fx: &[f64],
-        f: &mut impl FnMut(f64, &[f64], &mut [f64]) -> ModelResult<()>,
+        f: &mut R,
         cache: &mut PhiCache,
-    ) -> ModelResult<()> {
+    ) {
         let n = x.len();
         self.l.resize(n * n, 0.0);
         cache.xp.clear();
@@ -430,7 +426,7 @@ impl EtdState {
             // take more fuel); a column neither side can evaluate stays zero.
             let signed = [delta, -delta].into_iter().find(|&d| {
                 cache.xp[j] = xj + d;
-                f(t, &cache.xp, &mut cache.fp).is_ok()
+                f.derivative(t, &cache.xp, &mut cache.fp).is_ok()
             });
             cache.xp[j] = xj;
             for (i, f0) in fx.iter().enumerate() {
@@ -441,7 +437,6 @@ impl EtdState {
         self.x_ref.clear();
         self.x_ref.extend_from_slice(x);
         self.stale = false;
-        Ok(())
     }
 }
 
@@ -493,7 +488,7 @@ fn sum_products<const K: usize>(out: &mut [f64], p: [&[f64]; K], v: [&[f64]; K])
 /// previous points of `st` that `spacing` admits and updates them. `f` is evaluated once (ETD2,
 /// ETD3) or twice (ETD2RK, one of them in the caller's next step).
 #[allow(clippy::too_many_arguments)] // the step, its state and its scratch, kept apart for the borrows
-pub fn step(
+pub fn step<R: RightHandSide>(
     st: &mut EtdState,
     cache: &mut PhiCache,
     spacing: Spacing,
@@ -502,11 +497,11 @@ pub fn step(
     x: &[f64],
     fx: &[f64],
     x_new: &mut [f64],
-    f: &mut impl FnMut(f64, &[f64], &mut [f64]) -> ModelResult<()>,
-) -> ModelResult<()> {
+    f: &mut R,
+) -> Result<(), R::Error> {
     let n = x.len();
-    if st.needs_refresh(x) {
-        st.refresh(t, x, fx, f, cache)?;
+    if st.needs_refresh(x, f) {
+        st.refresh(t, x, fx, f, cache);
     }
     let PhiCache {
         slots,
@@ -518,7 +513,9 @@ pub fn step(
         acc,
         ..
     } = cache;
-    let [phi1, phi2, phi3] = slots.ensure(h, &st.l, st.l_tag.0, n)?;
+    let [phi1, phi2, phi3] = slots
+        .ensure(h, &st.l, st.l_tag.0, n)
+        .map_err(R::Error::from)?;
     for v in [&mut *a, &mut *fa, &mut *v1, &mut *v2, &mut *v3, &mut *acc] {
         v.resize(n, 0.0);
     }
@@ -566,7 +563,7 @@ pub fn step(
             for i in 0..n {
                 a[i] = x[i] + v3[i];
             }
-            f(t + h, a, fa)?;
+            f.derivative(t + h, a, fa)?;
             for i in 0..n {
                 v1[i] = -v3[i];
                 v2[i] = h * (fa[i] - fx[i]);
@@ -582,190 +579,4 @@ pub fn step(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// A test problem of three states, x = (1, 0, y) with f = (0, 0, lambda y + g(t)): the
-    /// first two are constant (the airspeed entry does not move, so L is never refreshed), and
-    /// N = f - L x = g(t) for L = diag(0, 0, lambda). The history holds the exact solution `y`
-    /// at the times `ts` (newest first); returns the state, with x and f at `ts[0]`.
-    fn history_of(
-        lambda: f64,
-        y: impl Fn(f64) -> f64,
-        g: impl Fn(f64) -> f64,
-        ts: &[f64],
-    ) -> (EtdState, Vec<f64>, Vec<f64>) {
-        let point = |t: f64| (vec![1.0, 0.0, y(t)], vec![0.0, 0.0, lambda * y(t) + g(t)]);
-        let mut st = EtdState {
-            l: vec![0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, lambda],
-            x_ref: vec![1.0, 0.0, 0.0],
-            ..Default::default()
-        };
-        for k in (1..ts.len()).rev() {
-            let (x, f) = point(ts[k]);
-            st.push_history(&x, &f, ts[k - 1] - ts[k]);
-        }
-        let (x, f) = point(ts[0]);
-        (st, x, f)
-    }
-
-    /// One step of length `h` from the end of the history: the new y.
-    fn step_y(st: &mut EtdState, x: &[f64], f: &[f64], h: f64) -> f64 {
-        let mut cache = PhiCache::default();
-        let mut out = vec![0.0; 3];
-        let mut no_eval = |_: f64, _: &[f64], _: &mut [f64]| -> ModelResult<()> {
-            panic!("a step with history evaluates nothing")
-        };
-        step(
-            st,
-            &mut cache,
-            Spacing::Any,
-            0.0,
-            h,
-            x,
-            f,
-            &mut out,
-            &mut no_eval,
-        )
-        .expect("step");
-        out[2]
-    }
-
-    /// The phi cache follows L by its tag: a state whose L was overwritten through `l_mut`
-    /// (as a restore does) steps with its own L even with a cache that holds another L for the
-    /// same step, to the bit of a step with a fresh cache; the tag does not enter equality.
-    #[test]
-    fn analytic_phi_cache_follows_an_overwritten_l() {
-        let (y, g) = (|t: f64| 0.3 + 0.1 * t, |_: f64| 0.1);
-        let ts = [0.5, 0.49, 0.48];
-        let (mut a, x, f) = history_of(-0.7, y, g, &ts);
-        let l = a.l().to_vec();
-        *a.l_mut() = l; // a tag of its own, shared by the clone until it changes L
-        let mut b = a.clone();
-        assert_eq!(a, b);
-        b.l_mut()[8] = -200.0;
-        let mut out = vec![0.0; 3];
-        let mut no_eval = |_: f64, _: &[f64], _: &mut [f64]| -> ModelResult<()> {
-            panic!("a step with history evaluates nothing")
-        };
-        let mut stepped = |st: &EtdState, cache: &mut PhiCache| {
-            let mut st = st.clone();
-            step(
-                &mut st,
-                cache,
-                Spacing::Any,
-                0.0,
-                0.01,
-                &x,
-                &f,
-                &mut out,
-                &mut no_eval,
-            )
-            .expect("step");
-            out[2]
-        };
-        let mut shared = PhiCache::default();
-        let from_a = stepped(&a, &mut shared);
-        let from_b = stepped(&b, &mut shared);
-        let fresh_b = stepped(&b, &mut PhiCache::default());
-        assert_eq!(from_b.to_bits(), fresh_b.to_bits());
-        assert_ne!(from_a.to_bits(), from_b.to_bits());
-        assert_eq!(stepped(&a, &mut shared).to_bits(), from_a.to_bits());
-    }
-
-    /// The unequally spaced Adams polynomial is exact for a quadratic N, stiff or not: with
-    /// g = q0 + q1 t + q2 t^2 the exact y is the polynomial particular solution, and one step
-    /// after spacings of 0.02, 0.01, 0.04 s (a level up, a level down) matches it to round-off
-    /// (relative 1e-12), and the error estimate (the third divided difference) is round-off.
-    #[test]
-    fn analytic_unequal_spacing_is_exact_for_quadratic_n() {
-        let (q0, q1, q2) = (0.3, -1.2, 2.5);
-        for lambda in [-0.7, -200.0] {
-            let p2 = -q2 / lambda;
-            let p1 = (2.0 * p2 - q1) / lambda;
-            let p0 = (p1 - q0) / lambda;
-            let y = |t: f64| p0 + p1 * t + p2 * t * t;
-            let g = |t: f64| q0 + q1 * t + q2 * t * t;
-            let ts = [0.5, 0.48, 0.47, 0.43];
-            for h in [0.01, 0.02, 0.04] {
-                let (mut st, x, f) = history_of(lambda, y, g, &ts);
-                let e = st.error_estimate(&x, &f, &[0.0, 0.0, 1.0], &mut PhiCache::default());
-                let e = e.expect("three previous points").at(h);
-                let got = step_y(&mut st, &x, &f, h);
-                let want = y(ts[0] + h);
-                assert!(
-                    ((got - want) / want).abs() < 1e-12,
-                    "lambda {lambda}, h {h}: {got} against {want}"
-                );
-                assert!(e < 1e-9 * want.abs(), "estimate {e:e}");
-            }
-        }
-    }
-
-    /// The error estimate tracks the true local error of a step: g = sin(omega t), y the exact
-    /// periodic solution, history at equal spacings and after a level change (spacings h/2)
-    /// and a level drop (spacings 2h); the estimate (the next Adams term) matches the error of
-    /// the step from the exact history to within 25 % for omega h <= 0.1 (the neglected terms
-    /// are of relative order omega h and lambda h), and both grow as h^4 (a factor 16 per
-    /// level, within 20 %).
-    #[test]
-    fn analytic_error_estimate_tracks_the_local_error() {
-        let (lambda, omega) = (-0.5f64, 2.0f64);
-        let d = lambda * lambda + omega * omega;
-        let y = |t: f64| (-lambda * (omega * t).sin() - omega * (omega * t).cos()) / d;
-        let g = |t: f64| (omega * t).sin();
-        let t0 = 1.3;
-        let mut last: Option<(f64, f64)> = None;
-        for h in [0.0125, 0.025, 0.05] {
-            for spacing in [1.0, 0.5, 2.0] {
-                let hp = spacing * h;
-                let ts = [t0, t0 - hp, t0 - 2.0 * hp, t0 - 3.0 * hp];
-                let (mut st, x, f) = history_of(lambda, y, g, &ts);
-                let e = st.error_estimate(&x, &f, &[0.0, 0.0, 1.0], &mut PhiCache::default());
-                let e = e.expect("three previous points").at(h);
-                let err = (step_y(&mut st, &x, &f, h) - y(t0 + h)).abs();
-                assert!(
-                    (e / err - 1.0).abs() < 0.25,
-                    "h {h}, spacing {hp}: estimate {e:e}, error {err:e}"
-                );
-                if spacing == 1.0 {
-                    if let Some((e0, err0)) = last {
-                        for r in [e / e0, err / err0] {
-                            assert!((r / 16.0 - 1.0).abs() < 0.2, "growth {r} per level");
-                        }
-                    }
-                    last = Some((e, err));
-                }
-            }
-        }
-    }
-
-    /// A re-solution always ends the history; it marks L stale only once a frequency has moved
-    /// by more than REFRESH_OMEGA_REL from the ones L was last refreshed for (also for a
-    /// changed count or a NaN), and then takes the new frequencies as the reference.
-    #[test]
-    fn analytic_mode_resolution_refreshes_l_past_the_threshold() {
-        let mut st = EtdState {
-            omega_ref: vec![18.0, 46.0, 91.0],
-            x_prev: vec![1.0],
-            f_prev: vec![1.0],
-            ..Default::default()
-        };
-        let small = [18.0 * (1.0 + 0.5 * REFRESH_OMEGA_REL), 46.0, 91.0];
-        st.modes_resolved(&small);
-        assert!(!st.stale && !st.has_history());
-        assert_eq!(st.omega_ref, [18.0, 46.0, 91.0]);
-        let large = [18.0, 46.0, 91.0 * (1.0 - 1.5 * REFRESH_OMEGA_REL)];
-        st.modes_resolved(&large);
-        assert!(st.stale);
-        assert_eq!(st.omega_ref, large);
-        for moved in [vec![18.0, 46.0], vec![f64::NAN, 46.0, 91.0]] {
-            let mut st = EtdState {
-                omega_ref: vec![18.0, 46.0, 91.0],
-                ..Default::default()
-            };
-            st.modes_resolved(&moved);
-            assert!(st.stale);
-        }
-    }
-}
+mod tests;
