@@ -1,15 +1,15 @@
 //! The actuators between the control law and the vehicle (parameter `actuator_dynamics`): the
 //! elevator and the canard as second-order actuators with rate and position limits, the fuel
 //! valve as a first-order lag on the equivalence ratio ([`crate::model::actuator`]). Their
-//! states are entries of the integrated state ([`super::plant::Layout::actuator`]).
+//! states are entries of the integrated state ([`super::layout::Layout::actuator`]).
 
-use super::plant::Controls;
-use super::Scenario;
+use super::layout::Controls;
+use super::records::Scenario;
 use crate::model::actuator::{FirstOrder, SecondOrder};
 use crate::model::error::{ModelError, ModelResult};
 
 /// Number of actuator states, and their order.
-pub const STATES: usize = 5;
+pub use super::layout::ACTUATOR_STATES as STATES;
 pub const ELEVATOR: usize = 0;
 pub const ELEVATOR_RATE: usize = 1;
 pub const CANARD: usize = 2;

@@ -2,10 +2,10 @@
 //! when it is on, the FMU's input increments, and the saturations of the surfaces and the fuel
 //! system (reported as flags so the executive can warn once per episode).
 
-use super::autopilot::{self, Commands, Feedback, Gains, Reference};
-use super::plant::{Controls, Layout};
-use super::{Inputs, Tunables};
+use super::layout::{Controls, Layout};
+use super::records::{Inputs, Tunables};
 use crate::model::dynamics::RigidState;
+use autopilot_law::{self as autopilot, Commands, Feedback, Gains, Reference};
 
 /// Saturation flags of one evaluation (bits of [`Applied::saturated`]).
 pub const SAT_PHI: u64 = 1;

@@ -3,24 +3,14 @@
 //! it gives the skin friction, and the eigen-solution re-solved when the fuel or the structure
 //! temperature changed enough.
 
-use super::plant::{
-    blend, interval_fraction, Layout, Plant, Scratch, SlowState, StationWall, WallField,
-};
+use super::layout::Layout;
+use super::plant::{Plant, Scratch};
+use super::slow_state::{blend, interval_fraction, SlowState, StationWall, WallField};
 use crate::model::boundary_layer::{turbulent_flat_plate, BoundaryLayerPoint, BoundaryLayerProps};
 use crate::model::error::{ModelError, ModelResult};
 use crate::model::flow::FlowState;
-use crate::model::structure::{ModeWork, Modes, TemperatureProfile};
+use crate::model::structure::{Modes, TemperatureProfile};
 use crate::model::thermal::{RecoveryHeating, SurfaceHeating, ThermalState};
-
-/// Scratch of a mode re-solution inside doStep: structure temperatures, the profile and its
-/// points, and the eigen-solution's buffers (allocated at the first re-solution, reused).
-#[derive(Debug, Clone, Default)]
-pub struct ResolveWork {
-    temps: Vec<f64>,
-    points: Vec<(f64, f64, usize)>,
-    profile: Option<TemperatureProfile>,
-    modes: ModeWork,
-}
 
 /// The slow submodels' dynamic state.
 ///

@@ -3,8 +3,8 @@
 //! the scenario at the initial flight condition, and how they enter the controls the vehicle
 //! sees: added to the vertical gust input, and as the longitudinal air-mass velocity.
 
-use super::plant::Controls;
-use super::Scenario;
+use super::layout::Controls;
+use super::records::Scenario;
 use crate::model::disturbance::{
     DiscreteGust, DrydenScales, DrydenShaping, Turbulence, TurbulenceState,
 };

@@ -17,8 +17,10 @@
 
 use super::actuation::{self, Actuation};
 use super::control::ControlLaw;
-use super::plant::{accelerometer_nz, Controls, Layout, Scratch, SlowState, Vehicle};
-use super::Inputs;
+use super::layout::{Controls, Layout};
+use super::plant::{accelerometer_nz, Scratch, Vehicle};
+use super::records::Inputs;
+use super::slow_state::SlowState;
 use crate::model::error::ModelResult;
 
 /// Finite-difference perturbation of state entry `k`: 0.01 m/s of airspeed, 0.1 m of altitude,

@@ -8,11 +8,14 @@ pub mod control;
 pub mod coupling;
 pub mod disturbances;
 pub mod integrator;
+pub mod layout;
 pub mod linearize;
 pub mod options;
 pub mod outputs;
 pub mod plant;
+pub mod records;
 mod simulation;
+pub mod slow_state;
 pub mod state;
 pub mod trim;
 
@@ -21,10 +24,4 @@ pub use linearize::Linearization;
 pub use simulation::{EventLevel, Simulation};
 pub use state::{StateFields, Words};
 
-/// The plain records of the FMU interface: `Scenario` (parameters), `Inputs`, `Outputs` (outputs
-/// and calculated parameters) and `Tunables`, whose field names are the variable names of
-/// modelDescription.xml (`name_N` is element N-1 of the array `name`), and `default_scenario()`.
-mod records {
-    include!(concat!(env!("OUT_DIR"), "/records.rs"));
-}
 pub use records::{default_scenario, Inputs, Outputs, Scenario, Tunables};

@@ -1,7 +1,7 @@
 //! The scenario's options as the model uses them: typed, SI-named, validated once when the
 //! simulation is built (the FMU's integer codes are converted here and nowhere else).
 
-use super::Scenario;
+use super::records::Scenario;
 use crate::model::aero::PistonTheory;
 use crate::model::error::{ModelError, ModelResult};
 use crate::numerics::runge_kutta::RungeKutta;

@@ -1,15 +1,17 @@
 //! The mapping from one evaluation of the vehicle to the FMU's outputs (the `Outputs` record is
 //! generated from modelDescription.xml; this file says where each value comes from).
 
-use super::autopilot::Reference;
 use super::coupling::SlowModels;
-use super::plant::{accelerometer_nz, Controls, Detail, Layout, Scratch, SlowState, Vehicle};
-use super::Outputs;
+use super::layout::{Controls, Layout};
+use super::plant::{accelerometer_nz, Detail, Scratch, Vehicle};
+use super::records::Outputs;
+use super::slow_state::SlowState;
 use crate::model::deformation::BeamDeformation;
 use crate::model::dynamics::{gravity_m_s2, RigidState};
 use crate::model::error::ModelResult;
 use crate::model::structure::ModalDeformation;
 use crate::model::thermal::SurfaceHeating;
+use autopilot_law::Reference;
 
 /// Largest number of thermal stations the interface reports.
 pub const MAX_REPORTED_STATIONS: usize = 10;

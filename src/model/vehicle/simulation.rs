@@ -28,13 +28,15 @@ use super::disturbances::Disturbances;
 use super::integrator::{
     flight_condition_drifted, FastState, IntegratorWork, StepFailure, EVENT_TIME_REL_TOL,
 };
+use super::layout::Layout;
 use super::linearize::{self, Linearization};
 use super::options::Options;
 use super::outputs::OutputSources;
-use super::plant::{Detail, Layout, Plant, PlantOptions, Scratch, SlowState, Vehicle};
+use super::plant::{Detail, Plant, PlantOptions, Scratch, Vehicle};
+use super::records::{Inputs, Outputs, Scenario};
+use super::slow_state::SlowState;
 use super::state::{DynamicState, StateFields};
 use super::trim::{self, TrimLimits};
-use super::{Inputs, Outputs, Scenario};
 use crate::model::aero::body_velocity;
 use crate::model::constants::K_PER_DEG_R;
 use crate::model::dynamics::{RigidState, RIGID_STATES};
@@ -400,7 +402,7 @@ impl Simulation {
         Ok(&self.ws.dx)
     }
 
-    /// The state vector (see [`super::plant::Layout`]).
+    /// The state vector (see [`super::layout::Layout`]).
     pub fn state(&self) -> &[f64] {
         &self.state.fast.x
     }

@@ -18,7 +18,7 @@ pub struct DynamicState {
     pub models: SlowModels,
     /// Saturation flags already warned about (a held saturation is logged once).
     pub warned: u64,
-    /// The inputs of the last step ([`super::Inputs::values`]; empty before the first): a step
+    /// The inputs of the last step ([`super::records::Inputs::values`]; empty before the first): a step
     /// with other inputs ends the exponential integrator's history (f jumps with them),
     /// whether or not the importer read outputs in between.
     pub step_inputs: Vec<f64>,
@@ -76,11 +76,12 @@ impl DynamicState {
         io.u64(&mut m.structure_k)?;
         io.u64(&mut self.warned)?;
         io.f64s(&mut self.step_inputs)?;
-        if !(self.step_inputs.is_empty() || self.step_inputs.len() == super::Inputs::COUNT) {
+        if !(self.step_inputs.is_empty() || self.step_inputs.len() == super::records::Inputs::COUNT)
+        {
             return Err(format!(
                 "saved state holds {} step inputs, this FMU has {}",
                 self.step_inputs.len(),
-                super::Inputs::COUNT
+                super::records::Inputs::COUNT
             ));
         }
         io.f64(&mut m.modes_fuel_kg_m)?;
