@@ -21,7 +21,7 @@ pub mod trim;
 
 pub use integrator::StepFailure;
 pub use linearize::Linearization;
-pub use simulation::{EventLevel, Simulation};
+pub use simulation::{EventLevel, Simulation, WALL_TOL_K};
 pub use state::{StateFields, Words};
 
 pub use records::{default_scenario, Inputs, Outputs, Scenario, Tunables};
