@@ -20,28 +20,23 @@
 
 use super::actuation::Actuation;
 use super::autopilot::Reference;
-use super::control::{
-    gains_of, Applied, ControlLaw, SATURATION_MESSAGES, SAT_CHOKE, SAT_DIFFUSER, SAT_FUEL,
-};
+use super::control::{gains_of, ControlLaw};
 use super::coupling::SlowModels;
 use super::disturbances::Disturbances;
-use super::integrator::{
-    flight_condition_drifted, FastState, IntegratorWork, StepFailure, EVENT_TIME_REL_TOL,
-};
+use super::integrator::{FastState, IntegratorWork, StepFailure, EVENT_TIME_REL_TOL};
 use super::layout::Layout;
 use super::linearize::{self, Linearization};
 use super::options::Options;
-use super::outputs::OutputSources;
-use super::plant::{Detail, Plant, PlantOptions, Scratch, Vehicle};
+use super::plant::{Plant, PlantOptions, Scratch, Vehicle};
 use super::records::{Inputs, Outputs, Scenario};
 use super::slow_state::SlowState;
-use super::state::{DynamicState, StateFields};
+use super::state::DynamicState;
 use super::trim::{self, TrimLimits};
 use crate::model::aero::body_velocity;
 use crate::model::constants::K_PER_DEG_R;
-use crate::model::dynamics::{RigidState, RIGID_STATES};
+use crate::model::dynamics::RigidState;
 use crate::model::error::{ModelError, ModelResult};
-use crate::numerics::{same_bits, RightHandSide};
+use crate::numerics::same_bits;
 use serde::Deserialize;
 
 /// Severity of a message the simulation wants the FMU to log.
@@ -87,71 +82,6 @@ struct Workspace {
     held_valid: bool,
 }
 
-/// The full right-hand side: the control law, the vehicle, the autopilot's integrator rates
-/// and the hold of the flight condition.
-struct Rhs<'a> {
-    vehicle: &'a Vehicle,
-    law: &'a ControlLaw,
-    slow: &'a SlowState,
-    inputs: &'a Inputs,
-    options: &'a Options,
-    air: &'a Disturbances,
-    actuation: Option<&'a Actuation>,
-}
-
-impl Rhs<'_> {
-    fn eval(
-        &self,
-        t_s: f64,
-        x: &[f64],
-        dx: &mut [f64],
-        scratch: &mut Scratch,
-    ) -> ModelResult<(Detail, Applied)> {
-        let mut applied = self.law.apply(x, self.inputs, self.options.autopilot);
-        self.air.apply(t_s, &mut applied.controls)?;
-        let l = &self.vehicle.layout;
-        let actuators = self.actuation.zip(l.actuator()).map(|(a, r)| {
-            let (controls, d, limited) = a.act(&x[r.clone()], &applied.controls);
-            applied.controls = controls;
-            if applied.saturated & SAT_FUEL != 0 {
-                applied.controls.equivalence_ratio = 0.0; // the engine is out
-            }
-            applied.actuator_limited = limited;
-            (r, d)
-        });
-        let detail = self
-            .vehicle
-            .derivatives(self.slow, t_s, x, &applied.controls, dx, scratch)?;
-        if let Some((r, d)) = actuators {
-            dx[r].copy_from_slice(&d);
-        }
-        if self.options.hold_flight_condition {
-            dx[..RIGID_STATES].fill(0.0);
-        }
-        dx[l.v_integral()] = applied.integrator_rates[0];
-        dx[l.h_integral()] = applied.integrator_rates[1];
-        Ok((detail, applied))
-    }
-}
-
-/// The right-hand side with its scratch, as the integrators call it.
-struct Derivative<'r, 'a> {
-    rhs: &'r Rhs<'a>,
-    scratch: &'r mut Scratch,
-}
-
-impl RightHandSide for Derivative<'_, '_> {
-    type Error = ModelError;
-
-    fn derivative(&mut self, t_s: f64, x: &[f64], dx: &mut [f64]) -> ModelResult<()> {
-        self.rhs.eval(t_s, x, dx, self.scratch).map(|_| ())
-    }
-
-    fn linearization_drifted(&self, x: &[f64], x_ref: &[f64]) -> bool {
-        flight_condition_drifted(x, x_ref)
-    }
-}
-
 /// The running vehicle simulation.
 #[derive(Debug, Clone)]
 pub struct Simulation {
@@ -174,23 +104,13 @@ pub struct Simulation {
     trim_solution: Option<trim::Trim>,
 }
 
-/// The right-hand side of `sim` with `inputs` (a macro, so that the borrows stay on the fields
-/// and the workspace can be borrowed mutably beside it).
-macro_rules! rhs {
-    ($sim:expr, $inputs:expr) => {
-        Rhs {
-            vehicle: &$sim.vehicle,
-            law: &$sim.law,
-            slow: &$sim.slow,
-            inputs: $inputs,
-            options: &$sim.options,
-            air: &$sim.air,
-            actuation: $sim.actuation.as_ref(),
-        }
-    };
-}
-
+#[macro_use]
+mod rhs;
+mod reporting;
+mod save_restore;
 mod thermal_start;
+
+use rhs::{Derivative, Rhs};
 pub use thermal_start::WALL_TOL_K;
 
 impl Simulation {
@@ -591,173 +511,6 @@ impl Simulation {
         Ok(())
     }
 
-    /// Recomputes the outputs at the current state with the given inputs (after a step, and
-    /// when an input changed at a communication point). Warns once per saturation episode and
-    /// keeps this evaluation as the first stage of the next step with the same inputs.
-    pub fn update_outputs(&mut self, inputs: &Inputs) -> ModelResult<()> {
-        let r = self.evaluate_outputs(inputs, None);
-        if let Ok(flags) = r {
-            warn_once(
-                &mut self.state.warned,
-                &mut self.events,
-                flags,
-                self.state.fast.t_s,
-            );
-        }
-        self.ws.first_dx.clone_from(&self.ws.dx);
-        self.ws.first_inputs = r.is_ok().then_some(*inputs);
-        r.map(|_| ())
-    }
-
-    /// The outputs at the current state with `inputs` and the `SAT_*` flags of that
-    /// evaluation, leaving the simulation as it was (state, outputs, warnings, the cached first
-    /// stage): what a directional derivative perturbs.
-    pub fn outputs_with(&mut self, inputs: &Inputs) -> ModelResult<(Outputs, u64)> {
-        let mut o = self.outputs.clone();
-        let flags = self.evaluate_outputs(inputs, Some(&mut o))?;
-        Ok((o, flags))
-    }
-
-    /// One evaluation of the right-hand side at the current state, written as outputs into
-    /// `into` or, without it, into the simulation's own (all but `trim_residual`); returns the
-    /// saturation flags.
-    fn evaluate_outputs(
-        &mut self,
-        inputs: &Inputs,
-        into: Option<&mut Outputs>,
-    ) -> ModelResult<u64> {
-        self.air.prepare(self.state.fast.t_s);
-        let x = &self.state.fast.x;
-        let (detail, applied) = rhs!(self, inputs).eval(
-            self.state.fast.t_s,
-            x,
-            &mut self.ws.dx,
-            &mut self.ws.scratch,
-        )?;
-        let e = &detail.engine;
-        let flags = applied.saturated
-            | if e.choked { SAT_CHOKE } else { 0 }
-            | if e.diffuser_saturated {
-                SAT_DIFFUSER
-            } else {
-                0
-            };
-        let o = match into {
-            Some(o) => o,
-            None => &mut self.outputs,
-        };
-        OutputSources {
-            vehicle: &self.vehicle,
-            slow: &self.slow,
-            models: &self.state.models,
-            t_s: self.state.fast.t_s,
-            x: &self.state.fast.x,
-            dx: &self.ws.dx,
-            detail: &detail,
-            controls: &applied.controls,
-            scratch: &self.ws.scratch,
-            reference: &self.law.reference,
-            accelerometer_station_m: self.options.accelerometer_station_m,
-        }
-        .write(o)?;
-        if let Some(r) = self.vehicle.layout.actuator() {
-            let x = &self.state.fast.x[r];
-            o.elevator_rate = x[super::actuation::ELEVATOR_RATE];
-            o.canard_rate = x[super::actuation::CANARD_RATE];
-        }
-        o.actuator_limit_active = applied.actuator_limited;
-        let air = self.air.at(self.state.fast.t_s)?;
-        [
-            o.turbulence_vertical_velocity,
-            o.turbulence_longitudinal_velocity,
-        ] = air.turbulence;
-        o.discrete_gust_velocity = air.gust;
-        Ok(flags)
-    }
-
-    /// Writes the dynamic state through `io` (FMU state save and serialization).
-    pub fn save(&self, io: &mut impl StateFields) -> Result<(), String> {
-        let mut omegas = self.slow.modes().omegas_rad_s().to_vec();
-        self.state.clone().fields(&mut omegas, io)
-    }
-
-    /// Restores what [`Simulation::save`] wrote, into a simulation built for the same
-    /// configuration and scenario; on an error nothing changes. The modes are re-solved from
-    /// the saved fuel and temperatures (deterministic, so bit for bit) in the saved order.
-    pub fn restore(&mut self, io: &mut impl StateFields, inputs: &Inputs) -> Result<(), String> {
-        let mut st = self.state.clone();
-        let mut omegas = Vec::new();
-        st.fields(&mut omegas, io)?;
-        let plant = &self.vehicle.plant;
-        let nst = plant.thermal.station_count();
-        let m = &st.models;
-        // Update counters are whole numbers below 2^53 (one more must not overflow).
-        let counters_ok = [m.thermal_k, m.structure_k].iter().all(|k| *k < 1u64 << 53);
-        let o = &self.options;
-        let schedule_ok = counters_ok
-            && st.fast.t_s.is_finite()
-            && m.dt_thermal_s.to_bits() == o.thermal_interval_s.to_bits()
-            && m.schedule_matches(st.fast.t_s, o.structure_interval_s);
-        if st.fast.x.len() != self.vehicle.layout.len()
-            || !schedule_ok
-            || m.modes_temps_k.len() != nst
-            || m.heat_h.len() != nst
-            || m.heat_taw.len() != nst
-            || m.start_surface_k.len() != nst
-            || m.start_structure_k.len() != nst
-            || [&m.start_surface_k, &m.start_structure_k]
-                .iter()
-                .any(|v| v.iter().any(|t| !(t.is_finite() && *t > 0.0)))
-            || omegas.len() != self.slow.modes().count()
-        {
-            return Err("saved simulation state does not match this model".into());
-        }
-        let thermal = plant
-            .thermal
-            .state_from_slice(m.thermal.as_slice())
-            .map_err(|e| e.to_string())?;
-        st.models.thermal = thermal;
-        let modes = st
-            .models
-            .resolve_modes(plant, self.slow.modes(), &omegas)
-            .map_err(|e| e.to_string())?;
-        let mut air = self.air.clone();
-        air.set_state(st.turbulence)?;
-        self.slow.set_modes(modes);
-        self.slow.set_wall(st.models.wall(plant));
-        self.state = st;
-        self.air = air;
-        self.air.prepare(self.state.fast.t_s);
-        // f under the history's inputs, as the saved run had it at hand after its last step:
-        // the outputs' evaluation below when the inputs are still those, else its own.
-        self.ws.held_valid = false;
-        let held = <&[f64; Inputs::COUNT]>::try_from(self.state.step_inputs.as_slice())
-            .ok()
-            .map(Inputs::from_values);
-        let inputs_held = same_bits(&self.state.step_inputs, &inputs.values());
-        if let Some(held) = held.filter(|_| !inputs_held) {
-            let x = &self.state.fast.x;
-            self.ws.held_dx.resize(x.len(), 0.0);
-            self.ws.held_valid = rhs!(self, &held)
-                .eval(
-                    self.state.fast.t_s,
-                    x,
-                    &mut self.ws.held_dx,
-                    &mut self.ws.scratch,
-                )
-                .is_ok();
-        }
-        // The outputs at the restored state with the saved inputs. An evaluation that fails
-        // there (inputs set beyond the envelope just before the save) does not make the state
-        // invalid: the importer's values come from the saved state, and the next step reports
-        // the failure as the original run would have.
-        if self.update_outputs(inputs).is_ok() && inputs_held {
-            self.ws.held_dx.clone_from(&self.ws.first_dx);
-            self.ws.held_valid = true;
-        }
-        Ok(())
-    }
-
     /// Linearizes the open-loop plant about the current state and the reference controls,
     /// with one n_z output at the scenario's accelerometer station (see
     /// [`linearize::linearize`]).
@@ -821,88 +574,5 @@ fn error_scales(layout: &Layout, x0: &[f64]) -> Vec<f64> {
     s
 }
 
-/// Logs each saturation once per episode: the flags not warned about before get their message;
-/// `warned` becomes the present flags (a released limit can warn again).
-fn warn_once(warned: &mut u64, events: &mut Vec<(EventLevel, String)>, flags: u64, t_s: f64) {
-    let new = flags & !*warned;
-    for (bit, msg) in SATURATION_MESSAGES {
-        if new & bit != 0 {
-            events.push((EventLevel::Warning, format!("t = {t_s} s: {msg}")));
-        }
-    }
-    *warned = flags;
-}
-
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::model::config::DEFAULT_VEHICLE_JSON;
-    use crate::model::vehicle::default_scenario;
-
-    /// The derivative at the current state with `inputs`, taking from the evaluation before
-    /// what it shares, as an input change at the start of a step does (the bits).
-    fn after(sim: &mut Simulation, inputs: &Inputs) -> Vec<u64> {
-        rhs!(sim, inputs)
-            .eval(
-                sim.state.fast.t_s,
-                &sim.state.fast.x,
-                &mut sim.ws.dx,
-                &mut sim.ws.scratch,
-            )
-            .unwrap();
-        sim.ws.dx.iter().map(|v| v.to_bits()).collect()
-    }
-
-    /// An evaluation after one at the same state that differs only in the elevator takes the
-    /// fuselage, engine and forebody from the first (only the plates and the equations of
-    /// motion are evaluated again); one that differs in the engine's controls as well takes the
-    /// forebody and the fuselage ahead of the aftbody; a gust is evaluated in full. Each
-    /// derivative has the bits of a full evaluation (`regress_*`: the model's own full
-    /// evaluation is the reference).
-    #[test]
-    fn regress_control_surface_reevaluation_is_bit_identical() {
-        let doublet = Inputs {
-            delta_elevator: 0.5f64.to_radians(),
-            ..Inputs::default()
-        };
-        // away from the trim: elastic deflections, pitch rate and a flow off the trim's
-        let mut base = Simulation::new(DEFAULT_VEHICLE_JSON, &default_scenario(), 0.0).unwrap();
-        for k in 0..40 {
-            base.do_step(k as f64 * 0.01, 0.01, &doublet).unwrap();
-        }
-        let elevator = Inputs {
-            delta_elevator: 0.3f64.to_radians(),
-            ..Inputs::default()
-        };
-        let phi = Inputs {
-            delta_equivalence_ratio: 0.01,
-            ..elevator
-        };
-        let gust = Inputs {
-            gust_vertical_velocity: 1.0,
-            ..elevator
-        };
-        let diffuser = Inputs {
-            delta_diffuser_area_ratio: 0.02,
-            ..phi
-        };
-        for (first, second) in [
-            (doublet, elevator),
-            (elevator, phi),
-            (elevator, gust),
-            (phi, elevator),
-            (phi, diffuser),
-        ] {
-            let mut sim = base.clone();
-            after(&mut sim, &first);
-            let reused = after(&mut sim, &second);
-            let mut full = base.clone();
-            full.ws.scratch.forget_kept();
-            assert_eq!(
-                reused,
-                after(&mut full, &second),
-                "{second:?} after {first:?}"
-            );
-        }
-    }
-}
+mod tests;
