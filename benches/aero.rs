@@ -54,7 +54,7 @@ fn bench(c: &mut Criterion) {
                 piston_reference_m_s: None,
             };
             aero.evaluate(&inp, &mut out).unwrap();
-            black_box(out.moment_nm)
+            black_box(out.moment_nm_per_m)
         })
     });
 }

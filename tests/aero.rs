@@ -115,7 +115,7 @@ fn analytic_flat_plate_zero_incidence_no_lift() {
         "lift {}",
         o.lift_n_per_m
     );
-    assert!(o.moment_nm.abs() < ROUNDING_TOL * scale * aero.geometry().length_m);
+    assert!(o.moment_nm_per_m.abs() < ROUNDING_TOL * scale * aero.geometry().length_m);
     assert!(o.steady.drag_n_per_m.abs() < ROUNDING_TOL * scale);
     assert!(o.viscous.drag_n_per_m > 0.0);
     for p in &o.panels {
@@ -140,7 +140,7 @@ fn analytic_forces_smooth_across_compression_expansion() {
             let mut c = Case::at(a0);
             c.alpha += k * H_RAD;
             let o = eval(&aero, fs, &c, &Rigid);
-            [o.lift_n_per_m, o.drag_n_per_m, o.moment_nm]
+            [o.lift_n_per_m, o.drag_n_per_m, o.moment_nm_per_m]
         };
         let (m2, m1, z, p1, p2) = (f(-2.0), f(-1.0), f(0.0), f(1.0), f(2.0));
         for k in 0..3 {
@@ -169,10 +169,10 @@ fn analytic_moment_transfer_between_reference_points() {
     b.cg = CG_M + 3.0;
     let oa = eval(&aero, fs, &a, &Rigid);
     let ob = eval(&aero, fs, &b, &Rigid);
-    let expected = oa.moment_nm + (a.cg - b.cg) * oa.z_body_n;
+    let expected = oa.moment_nm_per_m + (a.cg - b.cg) * oa.z_body_n_per_m;
     assert!(
-        (ob.moment_nm - expected).abs()
-            < ROUNDING_TOL * oa.z_body_n.abs() * aero.geometry().length_m
+        (ob.moment_nm_per_m - expected).abs()
+            < ROUNDING_TOL * oa.z_body_n_per_m.abs() * aero.geometry().length_m
     );
     assert_eq!(oa.lift_n_per_m, ob.lift_n_per_m);
 }
@@ -193,7 +193,7 @@ fn ref_nominal_lift_supports_weight() {
     let ratio = o.lift_n_per_m / weight;
     println!(
         "L = {:.1} N/m, W = {weight:.1} N/m, L/W = {ratio:.4}, D = {:.1} N/m, M = {:.1} N m/m",
-        o.lift_n_per_m, o.drag_n_per_m, o.moment_nm
+        o.lift_n_per_m, o.drag_n_per_m, o.moment_nm_per_m
     );
     assert!((ratio - 1.0).abs() < ORDER_TOL, "L/W = {ratio}");
     assert!(
@@ -221,7 +221,7 @@ fn analytic_pitch_damping_cmq_negative() {
         let mut c = Case::at(published::ALPHA_DEG);
         c.q = q;
         c.piston = piston;
-        eval(&aero, fs, &c, &Rigid).moment_nm
+        eval(&aero, fs, &c, &Rigid).moment_nm_per_m
     };
     let (qc2, c) = coefficient_scale(&aero, &fs);
     let dm_dq = (m(DQ, PistonTheory::Linear) - m(-DQ, PistonTheory::Linear)) / (2.0 * DQ);
@@ -376,7 +376,7 @@ fn analytic_beam_rotation_equals_angle_of_attack() {
         .sum::<f64>()
         + rigid.elevator_fz_n.abs();
     let bound = THETA * z_max * fz_abs;
-    let dm = (flex.moment_nm - rigid.moment_nm).abs();
+    let dm = (flex.moment_nm_per_m - rigid.moment_nm_per_m).abs();
     println!("moment difference {dm:.3} N m/m, bound {bound:.3}");
     assert!(dm < bound);
 }
@@ -454,7 +454,7 @@ fn analytic_panel_loads_sum_to_total() {
     let sum: f64 = o.panels.iter().map(|p| p.fz_n_per_m * p.ds_m).sum::<f64>()
         + o.elevator_fz_n
         + o.canard_fz_n;
-    assert!((sum / o.z_body_n - 1.0).abs() < ROUNDING_TOL);
+    assert!((sum / o.z_body_n_per_m - 1.0).abs() < ROUNDING_TOL);
     let expected_edges = 2 * o.panels.len();
     assert_eq!(o.edges.len(), expected_edges);
 }
@@ -484,9 +484,9 @@ fn analytic_flat_plate_pitch_damping_closed_form() {
         .sum();
     let expected = -2.0 * fs.rho_kg_m3 * fs.a_m_s * (fuselage + elevator) * c.q;
     assert!(
-        (o.unsteady.moment_nm / expected - 1.0).abs() < ROUNDING_TOL,
+        (o.unsteady.moment_nm_per_m / expected - 1.0).abs() < ROUNDING_TOL,
         "{} vs {expected}",
-        o.unsteady.moment_nm
+        o.unsteady.moment_nm_per_m
     );
     // the plunge force of the same motion: F_z = -2 rho a q sum((s - s_cg) dl), lift = -F_z at alpha 0
     let first: f64 = o
@@ -537,7 +537,7 @@ fn analytic_canard_adds_lift_ahead_of_cg() {
     };
     let base = run(&without, 0.1);
     let o = run(&with, 0.1);
-    assert!(o.lift_n_per_m > base.lift_n_per_m && o.moment_nm > base.moment_nm);
+    assert!(o.lift_n_per_m > base.lift_n_per_m && o.moment_nm_per_m > base.moment_nm_per_m);
     assert!(o.canard_fz_n < 0.0 && base.canard_fz_n == 0.0);
     assert!((o.canard_station_m - 20.0 * M_PER_FT).abs() < 1e-12);
     assert!(o.regions.canard_lower_pa > o.regions.canard_upper_pa);
@@ -579,7 +579,7 @@ fn analytic_engine_exit_pressure_loads_the_aftbody() {
     let mut on = AeroOutputs::default();
     aero.evaluate(&inp, &mut on).unwrap();
     assert!(on.regions.aftbody_pa > off.regions.aftbody_pa);
-    assert!(on.lift_n_per_m > off.lift_n_per_m && on.moment_nm < off.moment_nm);
+    assert!(on.lift_n_per_m > off.lift_n_per_m && on.moment_nm_per_m < off.moment_nm_per_m);
     // the ramp faces aft: the plume pushes the vehicle forward
     assert!(on.drag_n_per_m < off.drag_n_per_m);
 }
@@ -605,7 +605,7 @@ fn regress_nominal_evaluation() {
     let golden = [
         (o.lift_n_per_m, 133_140.485, "lift"),
         (o.drag_n_per_m, 24_912.677, "drag"),
-        (o.moment_nm, 178_924.480, "moment"),
+        (o.moment_nm_per_m, 178_924.480, "moment"),
         (o.viscous.drag_n_per_m, 6_715.882_8, "viscous drag"),
         (o.elevator_fz_n, -49_009.253, "elevator fz"),
     ];

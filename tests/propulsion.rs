@@ -209,7 +209,7 @@ fn ref_thrust_order_at_trim() {
         o.combustor_entry_t0_k,
         o.combustor_exit_t0_k,
         o.exit.p_pa,
-        o.moment_nm / N_PER_LBF,
+        o.moment_nm_per_m / N_PER_LBF,
     );
     assert!(
         t_lbf_ft > 1_000.0 && t_lbf_ft < 10_000.0,
@@ -321,7 +321,7 @@ fn analytic_thermal_choke_flagged_and_limited() {
     assert!(o.combustor_exit_t0_k < o.combustor_exit_t0_requested_k);
     for v in [
         o.thrust_n_per_m,
-        o.moment_nm,
+        o.moment_nm_per_m,
         o.exit.p_pa,
         o.exit.mach,
         o.heat_release_w,
@@ -405,7 +405,7 @@ fn analytic_force_and_moment_signs() {
     // turning through tau_1L: Fz/Fx = sin / (1 - cos) of 6 deg
     let tau = TAU_1L_DEG * RAD_PER_DEG;
     assert!((o.inlet_fz_n / o.inlet_fx_n / (tau.sin() / (1.0 - tau.cos())) - 1.0).abs() < 1e-10);
-    assert!((o.fx_n - o.thrust_n_per_m - o.inlet_fx_n).abs() < 1e-9 * o.thrust_n_per_m);
+    assert!((o.fx_n_per_m - o.thrust_n_per_m - o.inlet_fx_n).abs() < 1e-9 * o.thrust_n_per_m);
 }
 
 /// Pitching the engine axis nose-up by eps tilts the thrust upward: fz = -T sin(eps) + inlet.
@@ -416,7 +416,8 @@ fn analytic_engine_axis_pitch_rotates_thrust() {
     inp.geometry.axis_pitch_rad = 0.01;
     let o = e.evaluate(&inp).unwrap();
     assert!(
-        (o.fz_n - o.inlet_fz_n + o.thrust_n_per_m * 0.01_f64.sin()).abs() < 1e-9 * o.thrust_n_per_m
+        (o.fz_n_per_m - o.inlet_fz_n + o.thrust_n_per_m * 0.01_f64.sin()).abs()
+            < 1e-9 * o.thrust_n_per_m
     );
 }
 
@@ -537,7 +538,7 @@ fn ref_thrust_vs_aero_drag_at_trim() {
     };
     let mut ao = AeroOutputs::default();
     aero.evaluate(&ai, &mut ao).unwrap();
-    let along_wind = o.fx_n * alpha.cos() - o.fz_n * alpha.sin();
+    let along_wind = o.fx_n_per_m * alpha.cos() - o.fz_n_per_m * alpha.sin();
     let lbf = N_PER_LBF / M_PER_FT;
     eprintln!(
         "aero forebody: thrust {:.0} lbf/ft, engine force along V {:.0} lbf/ft, aero drag {:.0} \
@@ -577,9 +578,9 @@ fn analytic_cowl_shock_option() {
         + (o.exit.p_pa - fb.freestream.p_pa) * o.exit_area_m
         - s2 * tau.cos();
     assert!(
-        (o.fx_n / cv - 1.0).abs() < CONSERVATION_TOL,
+        (o.fx_n_per_m / cv - 1.0).abs() < CONSERVATION_TOL,
         "{} vs {cv}",
-        o.fx_n
+        o.fx_n_per_m
     );
     eprintln!(
         "cowl shock: thrust {:.0} vs {:.0} lbf/ft (momentum turning), combustor entry M {:.3}",
@@ -599,9 +600,9 @@ fn regress_trim_outputs() {
     let (_, _, o) = trim();
     let golden = [
         (o.thrust_n_per_m, 2.8853608469e4),
-        (o.fx_n, 3.1359655945e4),
-        (o.fz_n, 4.7818234441e4),
-        (o.moment_nm, -5.3991822683e4),
+        (o.fx_n_per_m, 3.1359655945e4),
+        (o.fz_n_per_m, 4.7818234441e4),
+        (o.moment_nm_per_m, -5.3991822683e4),
         (o.captured_mass_flow_kg_s, 1.9917865936e2),
         (o.exit.p_pa, 6.6460164610e3),
         (o.exit.mach, 3.9516620703),

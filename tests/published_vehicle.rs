@@ -48,7 +48,7 @@ fn published_json() -> String {
 /// bound is the ratio within 20 %.
 #[test]
 fn ref_published_piston_theory_moves_the_unstable_root_outward() {
-    const SEED_000_RATIO: f64 = 2.314 / 1.444;
+    const DOMAN_2007_RATIO: f64 = 2.314 / 1.444;
     const RECONSTRUCTION_TOL: f64 = 0.20;
     let json = published_json();
     let (_, quasi_steady) = stiffness_and_unstable_root(&json, 0);
@@ -56,8 +56,8 @@ fn ref_published_piston_theory_moves_the_unstable_root_outward() {
     let ratio = piston / quasi_steady;
     println!("unstable root {quasi_steady:.4} -> {piston:.4} /s, ratio {ratio:.3}");
     assert!(
-        (ratio / SEED_000_RATIO - 1.0).abs() < RECONSTRUCTION_TOL,
-        "ratio {ratio} against Doman's (2007) {SEED_000_RATIO}"
+        (ratio / DOMAN_2007_RATIO - 1.0).abs() < RECONSTRUCTION_TOL,
+        "ratio {ratio} against Doman's (2007) {DOMAN_2007_RATIO}"
     );
 }
 
@@ -224,8 +224,8 @@ fn phugoid(a: &nalgebra::DMatrix<f64>) -> Option<(f64, f64)> {
 /// the residualized block is then hundreds of times the frozen one (measured 3500x), and the
 /// phugoid of the full model is slower by more than a quarter (measured 0.0116 against 0.0375).
 #[test]
-fn ref_phugoid_is_seed000s_with_the_modes_frozen_and_slowed_by_static_aeroelasticity() {
-    const SEED_000_PHUGOID_RAD_S: f64 = 0.0335;
+fn ref_phugoid_is_doman_2007s_with_the_modes_frozen_and_slowed_by_static_aeroelasticity() {
+    const DOMAN_2007_PHUGOID_RAD_S: f64 = 0.0335;
     const RECONSTRUCTION_TOL: f64 = 0.20;
     let b = rigid_blocks(DEFAULT_VEHICLE_JSON, &default_scenario());
     let (_, w_frozen) = phugoid(&b.frozen).expect("oscillatory phugoid, modes frozen");
@@ -236,7 +236,7 @@ fn ref_phugoid_is_seed000s_with_the_modes_frozen_and_slowed_by_static_aeroelasti
         "phugoid {w_frozen:.4} rad/s (modes frozen), {w_full:.4} (flexible); dQdot/dh {dqdh_frozen:.3e} -> {dqdh_resid:.3e} /(m s^2)"
     );
     assert!(
-        (w_frozen / SEED_000_PHUGOID_RAD_S - 1.0).abs() < RECONSTRUCTION_TOL,
+        (w_frozen / DOMAN_2007_PHUGOID_RAD_S - 1.0).abs() < RECONSTRUCTION_TOL,
         "frozen-mode phugoid {w_frozen}"
     );
     assert!(w_full < 0.75 * w_frozen, "{w_full} vs {w_frozen}");

@@ -317,7 +317,7 @@ fn analytic_vehicle_mass_falls_with_fuel() {
 #[test]
 fn ref_vehicle_first_bending_18_rad_s_rising_with_burn() {
     // The section stiffness was scaled to 18 rad/s; 1 % allows later retuning of the layout.
-    const SEED_TOL: f64 = 0.01;
+    const RETUNING_TOL: f64 = 0.01;
     let s = vehicle();
     let cap = s.fuel_capacity_kg_per_m();
     let mut prev = 0.0;
@@ -327,7 +327,7 @@ fn ref_vehicle_first_bending_18_rad_s_rising_with_burn() {
             .expect("modes")
             .omega_rad_s(0);
         if k == 10 {
-            assert!((w / 18.0 - 1.0).abs() < SEED_TOL, "full omega_1 {w}");
+            assert!((w / 18.0 - 1.0).abs() < RETUNING_TOL, "full omega_1 {w}");
         } else {
             assert!(w > prev, "omega_1 {w} did not rise at {k}/10 fuel");
         }
@@ -369,7 +369,7 @@ fn regress_fuel_burn_raises_first_bending() {
     const RECORDED_RISE: f64 = 0.2105;
     const RECORD_TOL: f64 = 5e-4;
     // Doman's (2007) upper figure for two hours at Mach 8.
-    const SEED_THERMAL_DROP: f64 = 0.03;
+    const DOMAN_2007_THERMAL_DROP: f64 = 0.03;
     let s = vehicle();
     let cap = s.fuel_capacity_kg_per_m();
     let full = s
@@ -389,7 +389,7 @@ fn regress_fuel_burn_raises_first_bending() {
         (rise - uniform).abs() < 0.02,
         "rise {rise} vs uniform {uniform}"
     );
-    assert!(rise > 7.0 * SEED_THERMAL_DROP);
+    assert!(rise > 7.0 * DOMAN_2007_THERMAL_DROP);
 }
 
 /// A uniform 1500 F structure (Doman 2007, "Temperature Effects") scales all frequencies by
@@ -808,7 +808,7 @@ fn analytic_uniform_beam_mass_properties() {
 /// 1.9 % by 362.6 K), so omega_1 falls by 0.96 %: the slide's 3 % is not reproduced (it would need
 /// E to fall 6 % in 69 K, 8.7e-4 per K, steeper than the curve anywhere below 1100 K).
 #[test]
-fn ref_seed000_frequency_drop_for_125f_rise() {
+fn ref_doman_2007_frequency_drop_for_125f_rise() {
     // The curve's uncertainty near room temperature (about 1 % of E) is half that in omega.
     const DATA_UNCERTAINTY: f64 = 0.005;
     // 1 - sqrt(E(362.6 K)/E(296.3 K)) of the measured curve, interpolated.

@@ -167,14 +167,14 @@ fn semi_infinite_check(th: &Thermal, q: f64, k: f64, rho: f64, cp: f64, alpha: f
 
 /// The radiative-equilibrium temperature of Doman 2007 case 1: (q / (eps sigma))^(1/4).
 /// Doman 2007 quotes "about 2690 degR"; the rounding of that figure sets the tolerance.
-const SEED_2690_DEGR_REL_TOL: f64 = 2e-3;
+const DOMAN_2007_2690_DEGR_REL_TOL: f64 = 2e-3;
 
 #[test]
-fn ref_seed000_case1_radiative_equilibrium_temperature() {
+fn ref_doman_2007_case1_radiative_equilibrium_temperature() {
     let t_eq_deg_r = radiative_equilibrium_k(CASE1_FLUX_W_M2, CASE1_EMISSIVITY) / K_PER_DEG_R;
     // 2690 degR: Doman 2007 case 1.
     assert!(
-        (t_eq_deg_r / 2690.0 - 1.0).abs() < SEED_2690_DEGR_REL_TOL,
+        (t_eq_deg_r / 2690.0 - 1.0).abs() < DOMAN_2007_2690_DEGR_REL_TOL,
         "{t_eq_deg_r} degR"
     );
 }
@@ -259,7 +259,7 @@ fn full_wall_equilibrium_check(th: &Thermal) {
 /// temperature drop across the insulation, little rise in the structure. Prints the history.
 /// Thresholds are the qualitative statements of Doman 2007 made numeric for the chosen layup.
 #[test]
-fn ref_seed000_case1_three_layer_history() {
+fn ref_doman_2007_case1_three_layer_history() {
     let th = case1_wall();
     let te = radiative_equilibrium_k(CASE1_FLUX_W_M2, CASE1_EMISSIVITY);
     let mut st = th.initial_state(T_INITIAL_K);

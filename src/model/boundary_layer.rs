@@ -15,7 +15,8 @@
 //! T_aw = T_e (1 + r (gamma - 1)/2 M_e^2).
 
 use crate::model::constants::{
-    KG_PER_SLUG, K_PER_DEG_R, M_PER_FT, SUTHERLAND_COEFF_SEED_SLUG_FT_S, SUTHERLAND_S_SEED_DEG_R,
+    KG_PER_SLUG, K_PER_DEG_R, M_PER_FT, SUTHERLAND_COEFF_BOLENDER_SLUG_FT_S,
+    SUTHERLAND_S_BOLENDER_DEG_R,
 };
 use crate::model::error::{require_finite, ModelError, ModelResult};
 use crate::model::flow::FlowState;
@@ -62,8 +63,8 @@ pub fn viscosity_sutherland_seed(t_k: f64) -> f64 {
     let t_r = t_k / K_PER_DEG_R;
     let slug_per_ft_s_to_pa_s = KG_PER_SLUG / M_PER_FT;
     // T^1.5 as T sqrt(T): one square root instead of a power (equal to round-off).
-    SUTHERLAND_COEFF_SEED_SLUG_FT_S * slug_per_ft_s_to_pa_s * (t_r * t_r.sqrt())
-        / (t_r + SUTHERLAND_S_SEED_DEG_R)
+    SUTHERLAND_COEFF_BOLENDER_SLUG_FT_S * slug_per_ft_s_to_pa_s * (t_r * t_r.sqrt())
+        / (t_r + SUTHERLAND_S_BOLENDER_DEG_R)
 }
 
 /// Start of [`inv_fifth_root`]: the bits of `x^(-1/5)` from those of `x` read as a (scaled,
@@ -243,10 +244,10 @@ pub struct WallShearLaw {
 impl WallShearLaw {
     pub fn new(props: &BoundaryLayerProps) -> WallShearLaw {
         let slug_per_ft_s_to_pa_s = KG_PER_SLUG / M_PER_FT;
-        let beta = SUTHERLAND_COEFF_SEED_SLUG_FT_S * slug_per_ft_s_to_pa_s / K_PER_DEG_R.sqrt();
+        let beta = SUTHERLAND_COEFF_BOLENDER_SLUG_FT_S * slug_per_ft_s_to_pa_s / K_PER_DEG_R.sqrt();
         WallShearLaw {
             factor: 0.5 * CF_TURBULENT_COEFF * (props.r_gas * beta).powf(0.2) / props.r_gas,
-            sutherland_s_k: SUTHERLAND_S_SEED_DEG_R * K_PER_DEG_R,
+            sutherland_s_k: SUTHERLAND_S_BOLENDER_DEG_R * K_PER_DEG_R,
         }
     }
 

@@ -64,9 +64,9 @@ pub const SUTHERLAND_BETA_US76: f64 = 1.458e-6;
 pub const SUTHERLAND_S_US76_K: f64 = 110.4;
 /// Sutherland coefficient of Bolender 2009, eq. 24 in English units: mu = 2.27e-8 T^1.5 / (T + 198.6)
 /// slug/(ft s) with T in degR (the standard English-unit Sutherland fit).
-pub const SUTHERLAND_COEFF_SEED_SLUG_FT_S: f64 = 2.27e-8;
+pub const SUTHERLAND_COEFF_BOLENDER_SLUG_FT_S: f64 = 2.27e-8;
 /// Sutherland constant of Bolender 2009, eq. 24 (degR).
-pub const SUTHERLAND_S_SEED_DEG_R: f64 = 198.6;
+pub const SUTHERLAND_S_BOLENDER_DEG_R: f64 = 198.6;
 /// Wall temperature assumed by Bolender 2009 (a steady-state value Bolender 2009 takes from its own references): 2500 degR.
 pub const DEFAULT_WALL_TEMPERATURE_K: f64 = 2500.0 * K_PER_DEG_R;
 

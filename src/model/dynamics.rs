@@ -35,26 +35,26 @@ pub struct RigidState {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Loads {
     /// Body-axis force along x (forward) (N/m).
-    pub x_n: f64,
+    pub x_n_per_m: f64,
     /// Body-axis force along z (down) (N/m).
-    pub z_n: f64,
+    pub z_n_per_m: f64,
     /// Pitching moment about the cg, nose-up positive (N m / m).
-    pub m_nm: f64,
+    pub m_nm_per_m: f64,
     /// Mass per unit span (kg/m).
-    pub mass_kg: f64,
+    pub mass_kg_per_m: f64,
     /// Pitch moment of inertia about the cg per unit span (kg m^2 / m).
-    pub iyy_kg_m2: f64,
+    pub iyy_kg_m2_per_m: f64,
 }
 
 impl Loads {
     /// Force component opposing the velocity (the "drag" of all sources), N/m.
     pub fn wind_drag(&self, alpha: f64) -> f64 {
-        -self.x_n * alpha.cos() - self.z_n * alpha.sin()
+        -self.x_n_per_m * alpha.cos() - self.z_n_per_m * alpha.sin()
     }
     /// Force component normal to the velocity, upward (the "lift" of all sources, thrust
     /// included), N/m.
     pub fn wind_lift(&self, alpha: f64) -> f64 {
-        self.x_n * alpha.sin() - self.z_n * alpha.cos()
+        self.x_n_per_m * alpha.sin() - self.z_n_per_m * alpha.cos()
     }
 }
 
@@ -63,7 +63,7 @@ pub fn rigid_derivatives(s: &RigidState, loads: &Loads) -> RigidState {
     let r = EARTH_RADIUS_M + s.h_m;
     let g = EARTH_MU_M3_S2 / (r * r);
     let (sg, cg) = s.gamma_rad.sin_cos();
-    let m = loads.mass_kg;
+    let m = loads.mass_kg_per_m;
     let v_dot = -loads.wind_drag(s.alpha_rad) / m - g * sg;
     let gamma_dot = loads.wind_lift(s.alpha_rad) / (m * s.v_m_s) - (g / s.v_m_s - s.v_m_s / r) * cg;
     RigidState {
@@ -71,7 +71,7 @@ pub fn rigid_derivatives(s: &RigidState, loads: &Loads) -> RigidState {
         gamma_rad: gamma_dot,
         h_m: s.v_m_s * sg,
         alpha_rad: s.q_rad_s - gamma_dot,
-        q_rad_s: loads.m_nm / loads.iyy_kg_m2,
+        q_rad_s: loads.m_nm_per_m / loads.iyy_kg_m2_per_m,
         range_m: s.v_m_s * cg * EARTH_RADIUS_M / r,
     }
 }
@@ -124,8 +124,8 @@ mod tests {
     /// Orbit checks need no aerodynamic load: a massive point with zero loads.
     fn coasting() -> Loads {
         Loads {
-            mass_kg: 1.0,
-            iyy_kg_m2: 1.0,
+            mass_kg_per_m: 1.0,
+            iyy_kg_m2_per_m: 1.0,
             ..Loads::default()
         }
     }

@@ -42,7 +42,7 @@ impl Sum {
         ForceSplit {
             lift_n_per_m: self.fx * sa - self.fz * ca,
             drag_n_per_m: -(self.fx * ca + self.fz * sa),
-            moment_nm: self.m,
+            moment_nm_per_m: self.m,
         }
     }
 }

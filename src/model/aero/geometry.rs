@@ -296,7 +296,7 @@ mod tests {
     /// is 100 tan 3 deg = 5.2408 ft above the reference line at the tail, the inlet corner
     /// 47 tan 6 deg = 4.9399 ft below it, the cowl lip 3.5 ft lower.
     #[test]
-    fn ref_seed000_outline() {
+    fn ref_doman_2007_outline() {
         const ROUNDING_TOL_FT: f64 = 1e-4;
         let g = default_geometry();
         let ft = |m: f64| m / M_PER_FT;

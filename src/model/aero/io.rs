@@ -69,7 +69,7 @@ pub struct ForceSplit {
     /// Drag (N/m), along the freestream, aft positive.
     pub drag_n_per_m: f64,
     /// Pitching moment about the cg (N m/m), nose up positive.
-    pub moment_nm: f64,
+    pub moment_nm_per_m: f64,
 }
 
 /// Length-weighted mean surface pressure of each region (Pa, steady + unsteady). 0 for a
@@ -122,11 +122,11 @@ pub struct AeroOutputs {
     pub lift_n_per_m: f64,
     pub drag_n_per_m: f64,
     /// Body-axis force (N/m), x forward.
-    pub x_body_n: f64,
+    pub x_body_n_per_m: f64,
     /// Body-axis force (N/m), z down.
-    pub z_body_n: f64,
+    pub z_body_n_per_m: f64,
     /// Pitching moment about the cg (N m/m), nose up.
-    pub moment_nm: f64,
+    pub moment_nm_per_m: f64,
     pub steady: ForceSplit,
     pub unsteady: ForceSplit,
     pub viscous: ForceSplit,

@@ -311,13 +311,14 @@ impl Aero {
         out.unsteady = sums.unsteady.wind(alpha);
         out.viscous = sums.viscous.wind(alpha);
         let total = sums.total();
-        out.x_body_n = total.fx;
-        out.z_body_n = total.fz;
+        out.x_body_n_per_m = total.fx;
+        out.z_body_n_per_m = total.fz;
         out.lift_n_per_m =
             out.steady.lift_n_per_m + out.unsteady.lift_n_per_m + out.viscous.lift_n_per_m;
         out.drag_n_per_m =
             out.steady.drag_n_per_m + out.unsteady.drag_n_per_m + out.viscous.drag_n_per_m;
-        out.moment_nm = out.steady.moment_nm + out.unsteady.moment_nm + out.viscous.moment_nm;
+        out.moment_nm_per_m =
+            out.steady.moment_nm_per_m + out.unsteady.moment_nm_per_m + out.viscous.moment_nm_per_m;
         out.regions = means.get();
         Ok(())
     }

@@ -82,7 +82,7 @@ fn forces_of(
     } else {
         aero.evaluate(&inp, out).unwrap();
     }
-    [out.lift_n_per_m, out.drag_n_per_m, out.moment_nm].map(f64::to_bits)
+    [out.lift_n_per_m, out.drag_n_per_m, out.moment_nm_per_m].map(f64::to_bits)
 }
 
 /// The recorded forebody march (lower forebody and the upper surface over its stations)

@@ -105,11 +105,11 @@ pub struct EngineOutputs {
     /// Thrust along the engine axis (N/m), forward positive.
     pub thrust_n_per_m: f64,
     /// Total engine force (thrust + inlet turning) along body x, forward (N/m).
-    pub fx_n: f64,
-    /// Total engine force along body z, down (N/m). Lift-like normal force is `-fz_n`.
-    pub fz_n: f64,
+    pub fx_n_per_m: f64,
+    /// Total engine force along body z, down (N/m). Lift-like normal force is `-fz_n_per_m`.
+    pub fz_n_per_m: f64,
     /// Total engine pitching moment about the cg, nose-up positive (N m/m).
-    pub moment_nm: f64,
+    pub moment_nm_per_m: f64,
     /// Moment of the thrust alone (N m/m).
     pub thrust_moment_nm: f64,
     /// Inlet turning force along body x, forward (N/m).
@@ -362,9 +362,9 @@ impl Engine {
 
         Ok(EngineOutputs {
             thrust_n_per_m: thrust,
-            fx_n: tx + inlet_fx,
-            fz_n: tz + inlet_fz,
-            moment_nm: thrust_moment + inlet_moment,
+            fx_n_per_m: tx + inlet_fx,
+            fz_n_per_m: tz + inlet_fz,
+            moment_nm_per_m: thrust_moment + inlet_moment,
             thrust_moment_nm: thrust_moment,
             inlet_fx_n: inlet_fx,
             inlet_fz_n: inlet_fz,

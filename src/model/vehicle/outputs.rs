@@ -69,7 +69,7 @@ impl OutputSources<'_> {
         o.ambient_temperature = d.atmosphere.t_k;
         o.ambient_density = d.atmosphere.rho_kg_m3;
         o.gravity = gravity_m_s2(s.h_m);
-        o.load_factor = d.loads.wind_lift(s.alpha_rad) / (d.loads.mass_kg * o.gravity);
+        o.load_factor = d.loads.wind_lift(s.alpha_rad) / (d.loads.mass_kg_per_m * o.gravity);
         o.lift = a.lift_n_per_m;
         o.drag = a.drag_n_per_m;
         o.lift_steady = a.steady.lift_n_per_m;
@@ -78,10 +78,10 @@ impl OutputSources<'_> {
         o.drag_steady = a.steady.drag_n_per_m;
         o.drag_unsteady = a.unsteady.drag_n_per_m;
         o.drag_viscous = a.viscous.drag_n_per_m;
-        o.pitching_moment = a.moment_nm;
-        o.moment_steady = a.steady.moment_nm;
-        o.moment_unsteady = a.unsteady.moment_nm;
-        o.moment_viscous = a.viscous.moment_nm;
+        o.pitching_moment = a.moment_nm_per_m;
+        o.moment_steady = a.steady.moment_nm_per_m;
+        o.moment_unsteady = a.unsteady.moment_nm_per_m;
+        o.moment_viscous = a.viscous.moment_nm_per_m;
         let r = &a.regions;
         o.p_upper_forebody = r.upper_forebody_pa;
         o.p_upper_aftbody = r.upper_aft_pa;
@@ -91,7 +91,7 @@ impl OutputSources<'_> {
         o.p_elevator_lower = r.elevator_lower_pa;
         o.p_elevator_upper = r.elevator_upper_pa;
         o.thrust = e.thrust_n_per_m;
-        o.engine_moment = e.moment_nm;
+        o.engine_moment = e.moment_nm_per_m;
         o.captured_mass_flow = e.captured_mass_flow_kg_s;
         o.fuel_mass_flow = e.fuel_mass_flow_kg_s;
         o.combustor_inlet_mach = e.combustor_entry.mach;
@@ -102,8 +102,8 @@ impl OutputSources<'_> {
         o.inlet_regime = e.regime.code();
         o.inlet_force_x = e.inlet_fx_n;
         o.inlet_force_z = e.inlet_fz_n;
-        o.net_force_x = d.loads.x_n;
-        o.net_force_z = d.loads.z_n;
+        o.net_force_x = d.loads.x_n_per_m;
+        o.net_force_z = d.loads.z_n_per_m;
         o.elevator_regime = a.elevator_regime.code();
         o.combustor_choked = e.choked;
         o.mass = d.mass.mass_kg_per_m;

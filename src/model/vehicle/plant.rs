@@ -134,7 +134,7 @@ pub struct Detail {
 /// fixed to the structure there reads it: the specific force of the cg, the pitch acceleration
 /// times the distance ahead of the cg, and the elastic acceleration.
 pub fn accelerometer_nz(detail: &Detail, modes: &Modes, eta_ddot: &[f64], s_m: f64) -> f64 {
-    let up_specific_force = -detail.loads.z_n / detail.loads.mass_kg;
+    let up_specific_force = -detail.loads.z_n_per_m / detail.loads.mass_kg_per_m;
     let ahead_of_cg = detail.mass.cg_station_m - s_m;
     let pitch = detail.rigid_dot.q_rad_s * ahead_of_cg;
     let elastic_down = modes.elastic_acceleration(s_m, eta_ddot);
@@ -328,11 +328,11 @@ impl Vehicle {
         });
         let a = &scratch.aero;
         let loads = Loads {
-            x_n: a.x_body_n + engine.fx_n,
-            z_n: a.z_body_n + engine.fz_n,
-            m_nm: a.moment_nm + engine.moment_nm,
-            mass_kg: f.mass.mass_kg_per_m,
-            iyy_kg_m2: f.mass.iyy_kg_m2_per_m,
+            x_n_per_m: a.x_body_n_per_m + engine.fx_n_per_m,
+            z_n_per_m: a.z_body_n_per_m + engine.fz_n_per_m,
+            m_nm_per_m: a.moment_nm_per_m + engine.moment_nm_per_m,
+            mass_kg_per_m: f.mass.mass_kg_per_m,
+            iyy_kg_m2_per_m: f.mass.iyy_kg_m2_per_m,
         };
         let rigid_dot = rigid_derivatives(&f.rigid, &loads);
         rigid_dot.write(dx);
