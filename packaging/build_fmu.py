@@ -81,8 +81,7 @@ class Platform:
 
 def documentation_files() -> dict:
     """The built manual, zip entry -> bytes, under documentation/."""
-    sys.path.insert(0, str(ROOT / "scripts"))
-    import docs_build  # noqa: E402  (scripts/docs_build.py)
+    import docs_build  # scripts/docs_build.py, installed by scripts/setup_venv.sh
 
     with tempfile.TemporaryDirectory() as tmp:
         html = docs_build.build(pathlib.Path(tmp) / "html")
@@ -124,8 +123,7 @@ REFERENCE_STEP_S = 0.01
 def reference_files() -> dict:
     """Simulates the default experiment (the default scenario's input) and returns the
     cross-check files."""
-    sys.path.insert(0, str(ROOT / "scripts"))
-    import scenario  # noqa: E402  (scripts/scenario.py: the default scenario)
+    import scenario  # scripts/scenario.py (the default scenario), installed by scripts/setup_venv.sh
 
     result, inputs, opts = scenario.simulate(FMU, step=REFERENCE_STEP_S)
     files = {

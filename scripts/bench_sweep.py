@@ -13,16 +13,14 @@ import argparse
 import os
 import pathlib
 import statistics
-import sys
 import time
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
-os.environ.setdefault("SWEEP_NO_BAR", "1")
+from sweep import studies
+from sweep.engine import close, connect
+from sweep.fmu import FmuRef
 
-from sweep import studies  # noqa: E402
-from sweep.engine import close, connect  # noqa: E402
-from sweep.fmu import FmuRef  # noqa: E402
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+os.environ.setdefault("SWEEP_NO_BAR", "1")
 
 
 def main():

@@ -12,9 +12,9 @@ import argparse
 import pathlib
 import sys
 
+import linear_model
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
-import linear_model  # noqa: E402
 
 #: Zeros larger than this (1/s) are listed as "far" rather than printed one by one.
 SHOWN_ZERO_LIMIT = 200.0
