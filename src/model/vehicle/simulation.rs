@@ -70,16 +70,14 @@ struct Workspace {
     scratch: Scratch,
     dx: Vec<f64>,
     integrator: IntegratorWork,
-    /// dx/dt at the current state as the last output update computed it, and the inputs it was
-    /// computed with (None when stale): the first stage of the next Runge-Kutta step when the
-    /// inputs have not changed (it saves one of the five evaluations of a short doStep).
-    first_dx: Vec<f64>,
-    first_inputs: Option<Inputs>,
+    /// dx/dt at the current state as the last output update computed it, with its key: the
+    /// first stage of the next step when nothing it depends on has changed (it saves one of
+    /// the five evaluations of a short doStep).
+    first: KeptDerivative,
     /// dx/dt at the current state with the inputs of the integrator's history
-    /// (`state.step_inputs`), when `held_valid`: what an input change at the next step shifts
-    /// the history by (see [`crate::numerics::exponential::EtdState::shift_history`]).
-    held_dx: Vec<f64>,
-    held_valid: bool,
+    /// (`state.step_inputs`): what an input change at the next step shifts the history by (see
+    /// [`crate::numerics::exponential::EtdState::shift_history`]).
+    held: KeptDerivative,
 }
 
 /// The running vehicle simulation.
@@ -104,12 +102,14 @@ pub struct Simulation {
     trim_solution: Option<trim::Trim>,
 }
 
+mod kept_derivative;
 #[macro_use]
 mod rhs;
 mod reporting;
 mod save_restore;
 mod thermal_start;
 
+use kept_derivative::{KeptDerivative, Key};
 use rhs::{Derivative, Rhs};
 pub use thermal_start::WALL_TOL_K;
 
@@ -369,11 +369,11 @@ impl Simulation {
         if gains != self.law.gains {
             // f jumps with the control law: the multistep history ends here
             self.state.fast.etd.restart();
-            self.ws.held_valid = false;
+            self.ws.held.forget();
         }
         self.law.gains = gains;
         self.scenario.set_tunables(&t);
-        self.ws.first_inputs = None; // the gains change the control law
+        self.ws.first.forget(); // the first stage starts the next step afresh
     }
 
     /// Advances from `t_start_s` by `h_s`: sub-steps no longer than the integrator step, broken
@@ -417,8 +417,8 @@ impl Simulation {
                     .map_err(at)?;
                 if self.state.models.modes_time_s != solved_at {
                     fast.etd.modes_resolved(self.slow.modes().omegas_rad_s());
-                    // f changed with the modes: a first stage computed before is stale
-                    self.ws.first_inputs = None;
+                    // f changed with the modes (a new slow epoch): the history ended above
+                    self.ws.first.forget();
                 }
             }
             if seg_end == t_end {
@@ -428,9 +428,11 @@ impl Simulation {
         self.air.commit(t_end);
         self.state.turbulence = self.air.state();
         let r = self.update_outputs(inputs);
-        self.ws.held_valid = r.is_ok();
         if r.is_ok() {
-            self.ws.held_dx.clone_from(&self.ws.first_dx);
+            // the step's inputs are now the history's
+            self.ws.held.copy_from(&self.ws.first);
+        } else {
+            self.ws.held.forget();
         }
         r.map_err(|error| StepFailure {
             t_last_good_s: self.state.fast.t_s,
@@ -441,7 +443,8 @@ impl Simulation {
     /// Integrates the fast state to `t_b` with the inputs held.
     fn integrate(&mut self, t_b: f64, inputs: &Inputs) -> Result<(), StepFailure> {
         let values = inputs.values();
-        let mut cached = self.ws.first_inputs.take() == Some(*inputs);
+        let key = self.key_at(*inputs);
+        let mut cached = self.ws.first.take(&key, &self.state.fast.x);
         if !same_bits(&self.state.step_inputs, &values) {
             // f jumps with the inputs. With f at the present state under the history's inputs
             // at hand, the history moves onto the new inputs (one evaluation, the step's first
@@ -450,15 +453,21 @@ impl Simulation {
             let etd = &mut self.state.fast.etd;
             // the error-controlled steps start again from the shortest step
             etd.drop_to_level_0();
-            if self.ws.held_valid && etd.has_history() {
+            let held = <&[f64; Inputs::COUNT]>::try_from(self.state.step_inputs.as_slice())
+                .ok()
+                .map(|v| Key {
+                    inputs: Inputs::from_values(v),
+                    ..key
+                });
+            let x = &self.state.fast.x;
+            if held.is_some_and(|k| self.ws.held.holds(&k, x)) && etd.has_history() {
                 if !cached {
-                    let x = &self.state.fast.x;
-                    self.ws.first_dx.resize(x.len(), 0.0);
+                    self.ws.first.dx.resize(x.len(), 0.0);
                     rhs!(self, inputs)
                         .eval(
                             self.state.fast.t_s,
                             x,
-                            &mut self.ws.first_dx,
+                            &mut self.ws.first.dx,
                             &mut self.ws.scratch,
                         )
                         .map_err(|error| StepFailure {
@@ -467,7 +476,7 @@ impl Simulation {
                         })?;
                     cached = true;
                 }
-                etd.shift_history(&self.ws.first_dx, &self.ws.held_dx);
+                etd.shift_history(&self.ws.first.dx, &self.ws.held.dx);
             } else {
                 etd.forget_history();
             }
@@ -476,8 +485,8 @@ impl Simulation {
             held.extend_from_slice(&values);
         }
         // the state moves: f under the history's inputs is known again at the end of the step
-        self.ws.held_valid = false;
-        let first = cached.then_some(self.ws.first_dx.as_slice());
+        self.ws.held.forget();
+        let first = cached.then_some(self.ws.first.dx.as_slice());
         let rhs = rhs!(self, inputs);
         let mut f = Derivative {
             rhs: &rhs,
@@ -505,10 +514,21 @@ impl Simulation {
         self.state.models.thermal_update(plant, &self.ws.scratch)?;
         self.state.models.refresh_wall(plant, self.slow.wall_mut());
         let x = &self.state.fast.x;
-        self.ws.first_dx.resize(x.len(), 0.0);
-        rhs!(self, inputs).eval(t, x, &mut self.ws.first_dx, &mut self.ws.scratch)?;
-        self.ws.first_inputs = Some(*inputs);
+        self.ws.first.dx.resize(x.len(), 0.0);
+        rhs!(self, inputs).eval(t, x, &mut self.ws.first.dx, &mut self.ws.scratch)?;
+        let key = self.key_at(*inputs);
+        self.ws.first.keep(key, &self.state.fast.x);
         Ok(())
+    }
+
+    /// The key of an evaluation at the present time and slow contents with `inputs`.
+    fn key_at(&self, inputs: Inputs) -> Key {
+        Key {
+            t_s: self.state.fast.t_s,
+            slow_epoch: self.slow.epoch(),
+            inputs,
+            law: self.law,
+        }
     }
 
     /// Linearizes the open-loop plant about the current state and the reference controls,
@@ -550,8 +570,8 @@ impl Simulation {
         }
         // the state jumped: the multistep history does not belong to it
         self.state.fast.etd.restart();
-        self.ws.held_valid = false;
-        self.ws.first_inputs = None;
+        self.ws.held.forget();
+        self.ws.first.forget();
         self.update_outputs(&Inputs::default())
     }
 }

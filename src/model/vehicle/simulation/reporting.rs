@@ -22,8 +22,13 @@ impl Simulation {
                 self.state.fast.t_s,
             );
         }
-        self.ws.first_dx.clone_from(&self.ws.dx);
-        self.ws.first_inputs = r.is_ok().then_some(*inputs);
+        self.ws.first.dx.clone_from(&self.ws.dx);
+        if r.is_ok() {
+            let key = self.key_at(*inputs);
+            self.ws.first.keep(key, &self.state.fast.x);
+        } else {
+            self.ws.first.forget();
+        }
         r.map(|_| ())
     }
 

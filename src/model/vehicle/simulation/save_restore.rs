@@ -63,30 +63,31 @@ impl Simulation {
         self.air.prepare(self.state.fast.t_s);
         // f under the history's inputs, as the saved run had it at hand after its last step:
         // the outputs' evaluation below when the inputs are still those, else its own.
-        self.ws.held_valid = false;
+        self.ws.held.forget();
         let held = <&[f64; Inputs::COUNT]>::try_from(self.state.step_inputs.as_slice())
             .ok()
             .map(Inputs::from_values);
         let inputs_held = same_bits(&self.state.step_inputs, &inputs.values());
         if let Some(held) = held.filter(|_| !inputs_held) {
             let x = &self.state.fast.x;
-            self.ws.held_dx.resize(x.len(), 0.0);
-            self.ws.held_valid = rhs!(self, &held)
-                .eval(
-                    self.state.fast.t_s,
-                    x,
-                    &mut self.ws.held_dx,
-                    &mut self.ws.scratch,
-                )
-                .is_ok();
+            self.ws.held.dx.resize(x.len(), 0.0);
+            let r = rhs!(self, &held).eval(
+                self.state.fast.t_s,
+                x,
+                &mut self.ws.held.dx,
+                &mut self.ws.scratch,
+            );
+            if r.is_ok() {
+                let key = self.key_at(held);
+                self.ws.held.keep(key, &self.state.fast.x);
+            }
         }
         // The outputs at the restored state with the saved inputs. An evaluation that fails
         // there (inputs set beyond the envelope just before the save) does not make the state
         // invalid: the importer's values come from the saved state, and the next step reports
         // the failure as the original run would have.
         if self.update_outputs(inputs).is_ok() && inputs_held {
-            self.ws.held_dx.clone_from(&self.ws.first_dx);
-            self.ws.held_valid = true;
+            self.ws.held.copy_from(&self.ws.first);
         }
         Ok(())
     }
