@@ -107,8 +107,10 @@ mod tests {
     #[test]
     fn contract_a_stale_key_is_refused() {
         let x = [1.0, 2.0, 3.0];
-        let mut kept = KeptDerivative::default();
-        kept.dx = vec![0.5; 3];
+        let mut kept = KeptDerivative {
+            dx: vec![0.5; 3],
+            ..KeptDerivative::default()
+        };
         kept.keep(key(), &x);
         assert!(kept.holds(&key(), &x));
         let summed = Key {
