@@ -70,3 +70,37 @@ fn regress_control_surface_reevaluation_is_bit_identical() {
         );
     }
 }
+
+/// What an evaluation keeps for the next ([`super::super::plant`]'s `Kept`, and the
+/// aerodynamics' fuselage stage behind it) is refused at another point: after an evaluation
+/// at the present state, one with the angle of attack moved by 1e-3 rad, one 0.3 s later (the
+/// wall moves with time within a thermal interval) and one after the slow submodels' contents
+/// changed (a new epoch) each have the bits of a full evaluation with nothing kept (`regress_*`:
+/// the model's own full evaluation is the reference); a reuse of the kept forebody or fuselage
+/// at the moved state would not.
+#[test]
+fn regress_kept_evaluation_is_refused_at_another_point() {
+    let inputs = Inputs::default();
+    let mut base = Simulation::new(DEFAULT_VEHICLE_JSON, &default_scenario(), 0.0).unwrap();
+    for k in 0..40 {
+        base.do_step(k as f64 * 0.01, 0.01, &inputs).unwrap();
+    }
+    let moves: [fn(&mut Simulation); 3] = [
+        |s| s.state.fast.x[Layout::ALPHA] += 1e-3,
+        |s| s.state.fast.t_s += 0.3,
+        |s| {
+            let modes = s.slow.modes().clone();
+            s.slow.set_modes(modes);
+        },
+    ];
+    for (k, moved) in moves.iter().enumerate() {
+        let mut sim = base.clone();
+        after(&mut sim, &inputs);
+        moved(&mut sim);
+        let kept = after(&mut sim, &inputs);
+        let mut full = base.clone();
+        moved(&mut full);
+        full.ws.scratch.forget_kept();
+        assert_eq!(kept, after(&mut full, &inputs), "move {k}");
+    }
+}
