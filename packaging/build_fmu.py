@@ -40,7 +40,7 @@ class Platform:
         self.shipped = shipped  # file name inside binaries/<name>/
         self.prefix = binutils_prefix
 
-    def tool(self, name):
+    def tool(self, name) -> str:
         return f"{self.prefix}{name}"
 
     def missing_tools(self):
@@ -57,7 +57,7 @@ class Platform:
                     missing.append(f"the Rust target {self.target}")
         return missing
 
-    def build(self):
+    def build(self) -> None:
         cmd = ["cargo", "build", "--release", "--lib"]
         if self.package is not None:
             cmd += ["-p", self.package]

@@ -36,7 +36,7 @@ def per_call(n, call):
     return statistics.median(times)
 
 
-def main():
+def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("fmu", nargs="?", default=str(ROOT / "dist" / "HypersonicVehicle.fmu"))
     ap.add_argument("--repeat", type=int, default=3, help="runs of the default experiment")

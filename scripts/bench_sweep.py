@@ -23,7 +23,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 os.environ.setdefault("SWEEP_NO_BAR", "1")
 
 
-def main():
+def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--fmu", default=str(ROOT / "dist" / "HypersonicVehicle.fmu"))
     ap.add_argument("--runs", type=int, default=16, help="Monte Carlo runs per repetition")

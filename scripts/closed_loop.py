@@ -53,7 +53,7 @@ class Slave:
         self.fmu.instantiate()
         self.fmu.setupExperiment(startTime=0.0)
 
-    def set(self, values: dict):
+    def set(self, values: dict) -> None:
         reals = {k: v for k, v in values.items() if not isinstance(v, bool)}
         bools = {k: v for k, v in values.items() if isinstance(v, bool)}
         if reals:
@@ -64,7 +64,7 @@ class Slave:
     def get(self, names):
         return dict(zip(names, self.fmu.getReal([self.vr[n] for n in names])))
 
-    def free(self):
+    def free(self) -> None:
         self.fmu.terminate()
         self.fmu.freeInstance()
         shutil.rmtree(self.dir, ignore_errors=True)
@@ -220,7 +220,7 @@ MASTERS = {
 }
 
 
-def main():
+def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--seconds", type=float, default=60.0)
     ap.add_argument("--step", type=float, default=0.01)
@@ -294,7 +294,7 @@ def summary(args, runs, half, pairs) -> str:
     return "\n".join(lines) + "\n"
 
 
-def plot(runs, path):
+def plot(runs, path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")

@@ -33,7 +33,7 @@ def default_inflow():
 EXE = ROOT / "target" / "release" / "examples" / "vehicle_compare"
 
 
-def build():
+def build() -> None:
     subprocess.run(["cargo", "build", "--release", "--quiet", "--example", "vehicle_compare"], cwd=ROOT, check=True)
 
 
@@ -145,7 +145,7 @@ def table():
     return "\n".join(lines)
 
 
-def main():
+def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--write", action="store_true", help="write the tables into --out")
     ap.add_argument("--out", type=Path, default=GENERATED, help="folder of the generated pages")

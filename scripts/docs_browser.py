@@ -139,12 +139,12 @@ class Browser:
                     problems.append(f"HTTP {status}: {p['response']['url']}")
         return problems
 
-    def screenshot(self, out: pathlib.Path):
+    def screenshot(self, out: pathlib.Path) -> None:
         data = self.call("Page.captureScreenshot", format="png")["data"]
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_bytes(base64.b64decode(data))
 
-    def close(self):
+    def close(self) -> None:
         try:
             if hasattr(self, "ws"):
                 self._connection.__exit__(None, None, None)

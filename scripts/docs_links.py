@@ -29,7 +29,7 @@ class Page(html.parser.HTMLParser):
         self.ids = set()
         self.refs = []
 
-    def handle_starttag(self, tag, attrs):
+    def handle_starttag(self, tag, attrs) -> None:
         a = dict(attrs)
         if a.get("id"):
             self.ids.add(a["id"])

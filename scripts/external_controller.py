@@ -89,7 +89,7 @@ def run(fmu, seconds, dt=0.01):
     return np.array(rows), names, h_cmd
 
 
-def main():
+def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("fmu", nargs="?", default=str(ROOT / "dist" / "HypersonicVehicle.fmu"))
     ap.add_argument("--seconds", type=float, default=60.0)

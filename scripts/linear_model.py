@@ -113,7 +113,7 @@ def add_zeros(rec):
     return rec
 
 
-def write(rec, stem):
+def write(rec, stem) -> None:
     """NAME.json and NAME.mat."""
     stem.parent.mkdir(parents=True, exist_ok=True)
     stem.with_suffix(".json").write_text(json.dumps(rec, indent=1))

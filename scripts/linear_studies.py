@@ -262,7 +262,7 @@ def canard(out):
     return save(fig, out, "canard_gang.png"), rows
 
 
-def fmt_c(z):
+def fmt_c(z) -> str:
     return f"{z.real:+.4g}" if abs(z.imag) < 1e-12 else f"{z.real:+.4g} &plusmn; {abs(z.imag):.4g}j"
 
 

@@ -130,11 +130,11 @@ def phugoid(a):
     return linear_model.altitude_and_phugoid(complex(z) for z in np.linalg.eigvals(a))
 
 
-def fmt(z):
+def fmt(z) -> str:
     return f"{z.real:+.3e}{z.imag:+.4f}j" if abs(z.imag) > 0 else f"{z.real:+.3e}"
 
 
-def main():
+def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--config")
     ap.add_argument("--velocity-ft-s", type=float, default=TRIM["V"])

@@ -50,7 +50,7 @@ def machine() -> str:
     return f"{cpu}, {os.cpu_count()} logical cores, {platform.system()} {platform.release()}"
 
 
-def write(path: pathlib.Path, command: str, started_load: str | None):
+def write(path: pathlib.Path, command: str, started_load: str | None) -> None:
     commit = git("rev-parse", "--short=12", "HEAD") or "unknown"
     # Changes to the sources (not to docs/, where the figures themselves are written).
     if git("status", "--porcelain", "--untracked-files=no", "--", ".", ":(exclude)docs"):

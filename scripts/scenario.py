@@ -107,7 +107,7 @@ def to_csv(table, names):
     return "\n".join(lines) + "\n"
 
 
-def plot(result, path):
+def plot(result, path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -137,7 +137,7 @@ def plot(result, path):
     fig.savefig(path, dpi=90)
 
 
-def main():
+def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("fmu", nargs="?", default=str(ROOT / "dist" / "HypersonicVehicle.fmu"))
     ap.add_argument("--out", default=str(ROOT / "out"))

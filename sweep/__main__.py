@@ -34,7 +34,7 @@ def frange(text: str) -> list[float]:
         ) from None
 
 
-def common(p):
+def common(p) -> None:
     p.add_argument(
         "--fmu", default=str(ROOT / "dist" / "HypersonicVehicle.fmu"), help="the packaged FMU (shipped to every worker)"
     )

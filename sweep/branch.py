@@ -41,7 +41,7 @@ def base_params(spec):
     return {"trim_mach": spec.mach, "trim_altitude": spec.altitude_ft * FT, "constant_mass": True}
 
 
-def soak(inst, soak_s):
+def soak(inst, soak_s) -> None:
     """Flies the saved point's soak (no gust, no command) at SOAK_STEP_S steps."""
     for _ in range(int(round(soak_s / SOAK_STEP_S))):
         inst.step(SOAK_STEP_S)

@@ -36,7 +36,7 @@ class ShipFmu(_worker_plugin_base()):
         self.data = data
         self.local_path = None
 
-    def setup(self, worker):
+    def setup(self, worker) -> None:
         path = pathlib.Path(worker.local_directory) / self.filename
         if not path.exists():
             tmp = path.with_suffix(".part")
@@ -44,7 +44,7 @@ class ShipFmu(_worker_plugin_base()):
             os.replace(tmp, path)
         self.local_path = str(path)
 
-    def teardown(self, worker):
+    def teardown(self, worker) -> None:
         pass
 
 
@@ -92,7 +92,7 @@ def connect(scheduler=None, workers=2, ref=None, security=None):
     return client
 
 
-def close(client):
+def close(client) -> None:
     cluster = getattr(client, "cluster", None)
     client.close()
     if cluster is not None:

@@ -45,7 +45,7 @@ class FmuRef:
         return FmuRef(str(pathlib.Path(path).resolve()), hashlib.sha256(data).hexdigest())
 
     @property
-    def plugin_name(self):
+    def plugin_name(self) -> str:
         return f"sweep-fmu-{self.sha256[:16]}"
 
     def local_path(self):
@@ -101,7 +101,7 @@ class FmuHandle:
         (self.resources / name).write_text(json.dumps(config))
         return name
 
-    def remove_config(self, name):
+    def remove_config(self, name) -> None:
         (self.resources / name).unlink(missing_ok=True)
 
     @contextmanager
@@ -173,7 +173,7 @@ class Instance:
                     return msg
         return default
 
-    def set(self, values):
+    def set(self, values) -> None:
         """Sets {name: value} with the setter of each variable's type."""
         for name, value in values.items():
             v = self.h.variables[name]
@@ -188,7 +188,7 @@ class Instance:
             else:
                 raise ValueError(f"{name}: type {v.type}")
 
-    def initialize(self, params, start_time=0.0):
+    def initialize(self, params, start_time=0.0) -> None:
         from fmpy.fmi1 import FMICallException
 
         try:
@@ -206,7 +206,7 @@ class Instance:
     def get_reals(self, vrs):
         return self.slave.getReal(vrs)
 
-    def step(self, dt):
+    def step(self, dt) -> None:
         """One communication step from self.time; RunFailed on fmi2Discard or fmi2Error."""
         from fmpy.fmi1 import FMICallException
 
@@ -229,7 +229,7 @@ class Instance:
         finally:
             self.slave.freeFMUstate(state)
 
-    def restore(self, data, time):
+    def restore(self, data, time) -> None:
         """Loads a serialized state (fmi2DeSerializeFMUstate + fmi2SetFMUstate) at `time`."""
         state = self.slave.deSerializeFMUstate(data)
         try:
@@ -238,7 +238,7 @@ class Instance:
             self.slave.freeFMUstate(state)
         self.time = time
 
-    def free(self):
+    def free(self) -> None:
         if not self._freed:
             self._freed = True
             try:

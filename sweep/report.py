@@ -39,7 +39,7 @@ def _without_empty_columns(df):
     return df.drop(columns=empty), empty
 
 
-def page(out_dir, name, title, command, wall_s, summary_html, images, df, columns):
+def page(out_dir, name, title, command, wall_s, summary_html, images, df, columns) -> None:
     """Writes out_dir/name.html: the command, the run time, a summary, the figures, the failures
     and the table of runs (`columns` of df, less those without any value)."""
     failed_rows = df[df.status != "ok"]
@@ -64,7 +64,7 @@ def page(out_dir, name, title, command, wall_s, summary_html, images, df, column
     (out_dir / f"{name}.html").write_text(text)
 
 
-def envelope_maps(df, path):
+def envelope_maps(df, path) -> None:
     """Maps over the Mach x altitude grid; failed trims marked with the class of their reason."""
     machs = np.sort(df.mach.unique())
     alts = np.sort(df.altitude_ft.unique())
@@ -105,7 +105,7 @@ def envelope_maps(df, path):
     plt.close(fig)
 
 
-def montecarlo_figure(df, path, title):
+def montecarlo_figure(df, path, title) -> None:
     ok = df.status == "ok"
     fig, axes = plt.subplots(2, 3, figsize=(16, 9), constrained_layout=True)
     for ax, (col, label) in zip(
@@ -179,7 +179,7 @@ def montecarlo_figure(df, path, title):
     plt.close(fig)
 
 
-def branch_figure(df, base_wall_s, path):
+def branch_figure(df, base_wall_s, path) -> None:
     fig, axes = plt.subplots(1, 2, figsize=(13, 4.5), constrained_layout=True)
     br = df[~df.from_zero]
     z = df[df.from_zero]
