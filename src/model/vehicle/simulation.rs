@@ -14,9 +14,11 @@
 //! | outputs | [`super::outputs`] |
 //! | the dynamic state and its saved fields | [`super::state`] |
 //! | linear models | [`super::linearize`] |
-//!
-//! Over 500 lines: the executive also holds the two entry points that must see all of its parts at
-//! once, save/restore and the feedthrough evaluation of outputs at new inputs.
+//! | the right-hand side of (t, x) | `rhs` |
+//! | dx/dt kept for the next step, keyed | `kept_derivative` |
+//! | outputs at a communication point, warnings | `reporting` |
+//! | save and restore | `save_restore` |
+//! | the thermal state at the start | `thermal_start` |
 
 use super::actuation::Actuation;
 use super::autopilot::Reference;

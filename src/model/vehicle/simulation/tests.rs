@@ -1,4 +1,5 @@
-//! Unit tests of the executive: re-evaluations with changed control surfaces to the bit.
+//! Unit tests of the executive: re-evaluations with changed control surfaces or at a moved point
+//! against full evaluations, to the bit.
 
 use super::*;
 use crate::model::config::DEFAULT_VEHICLE_JSON;
