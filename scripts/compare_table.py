@@ -117,7 +117,7 @@ def poles_table(rec):
             (
                 "actuators (surfaces; fuel valve)",
                 ", ".join(shown),
-                "actuator bandwidth 20 rad/s (Bolender and Doman 2007)",
+                "actuator bandwidth 20 rad/s (Doman 2007)",
             )
         )
     lines = [

@@ -40,6 +40,7 @@ MODE_COLOURS = {
     "bending 1": "C0",
     "bending 2": "C4",
     "bending 3": "C5",
+    "actuator": "C8",
 }
 STIFFNESS_SCALES = [0.25, 0.35, 0.45, 0.5, 0.6, 0.7, 0.85, 1.0, 1.4, 2.0, 2.8, 4.0]
 RIGID_LIMIT_SCALE = 1e4
@@ -74,11 +75,12 @@ def save(fig, out, name):
 def pole_zero_map(base, out):
     p, names = poles(base)
     zsets = [("elevator->gamma", "o", "C0"), ("elevator->h", "s", "C2"), (nz_key(base), "D", "C3")]
-    fig, axes = plt.subplots(1, 3, figsize=(15, 5))
+    fig, axes = plt.subplots(1, 4, figsize=(20, 5))
     views = [
-        ((-8, 8), (-85, 85), "all modes"),
+        ((-16, 8), (-85, 85), "all modes"),
         ((-6, 6), (-1, 1), "short period and real zeros"),
         ((-0.006, 0.006), (-0.04, 0.04), "phugoid and altitude"),
+        ((-16, 1), (0, 25), "first bending mode and the actuators"),
     ]
     for ax, (xl, yl, title) in zip(axes, views):
         for mode in MODE_COLOURS:
@@ -94,6 +96,25 @@ def pole_zero_map(base, out):
     axes[0].legend(fontsize=7, loc="upper left")
     fig.suptitle("Pole-zero map, Mach 8, 85 000 ft, open loop (x poles, o zeros)")
     return save(fig, out, "pole_zero_map.png")
+
+
+def proximity(rec):
+    """The surface actuators' natural frequency beside the first bending mode's (rad/s), the
+    interaction between the structure and the control loop Doman (2007) warns of."""
+    p, names = poles(rec)
+    act = [z for z, n in zip(p, names) if n == "actuator" and z.imag > 0]
+    bend = [z for z, n in zip(p, names) if n == "bending 1" and z.imag > 0]
+    if not act or not bend:
+        return "<p>(the linear model has no actuator states: actuator_dynamics = false)</p>"
+    a, b = act[0], bend[0]
+    return (
+        f"<p>The surface actuators' poles {fmt_c(a)} (natural frequency {abs(a):.2f} rad/s, damping ratio "
+        f"{-a.real / abs(a):.3f}) lie {abs(a) - abs(b):.2f} rad/s above the first bending mode's "
+        f"{fmt_c(b)} ({abs(b):.2f} rad/s, damping ratio {-b.real / abs(b):.3f}): an actuator bandwidth of "
+        "20 rad/s, Doman's (2007) figure, leaves the low-frequency flexible mode below the actuator "
+        "bandwidth, where the structure and the control loop interact (the right-hand panel of the "
+        "pole-zero map).</p>"
+    )
 
 
 def frequency_response(rec, inp, outp, w):
@@ -362,6 +383,7 @@ trim, slow submodels frozen. Units SI, n_z in g. The default linear model is
 elevator {np.degrees(t["elevator_rad"]):.4f} deg, equivalence ratio {t["equivalence_ratio"]:.5f};
 omega = {", ".join(f"{w:.3f}" for w in base["omega_rad_s"])} rad/s.</p>
 <table><tr><th>mode</th><th>pole (1/s)</th><th>damping ratio</th></tr>{table_poles(base)}</table>
+{proximity(base)}
 <h3>Transmission zeros (1/s)</h3><table>{zrows}</table>
 <h3>Short period and the elevator-to-gamma real zeros, by unsteady model</h3>
 <table><tr><th></th><th>short period</th><th>real zeros e-&gt;gamma</th></tr>{prow}</table>

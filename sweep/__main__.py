@@ -63,7 +63,7 @@ def parser():
     common(e)
     e.add_argument("--mach", default="5:11:0.5", type=frange, help="START:STOP:STEP or a list (default 5:11:0.5)")
     e.add_argument("--altitude-kft", default="60:110:5", type=frange, help="kft, START:STOP:STEP or a list")
-    m = sub.add_parser("montecarlo", help="closed-loop runs through gusts with uncertain vehicle")
+    m = sub.add_parser("montecarlo", help="closed-loop runs through the FMU's turbulence with uncertain vehicle")
     common(m)
     m.add_argument("--runs", type=int, default=100)
     m.add_argument("--seed", type=int, default=1, help="master seed (per-run seeds derive from it)")
@@ -83,7 +83,12 @@ def parser():
     b.add_argument("--soak", type=float, default=7200.0, help="s of soak to the saved point")
     b.add_argument("--branch", type=float, default=30.0, help="s of flight per branch")
     b.add_argument("--seed", type=int, default=1)
-    b.add_argument("--gust-sigma", type=float, default=1.0)
+    b.add_argument(
+        "--gust-sigma",
+        type=float,
+        default=1.0,
+        help="Dryden sigma_w of the FMU's turbulence, switched on at the branch time, m/s",
+    )
     b.add_argument("--command-sigma-ft", type=float, default=100.0, help="1-sigma altitude command of a branch (ft)")
     r = sub.add_parser("replay", help="re-run one row of a results file alone, serially")
     r.add_argument("results", help="envelope/montecarlo/branch .parquet")

@@ -1,9 +1,12 @@
-"""Branch study: one run to a saved point (a soak of ``soak_s`` at the trim, closed loop), its FMU
-state serialized (fmi2GetFMUstate + fmi2SerializeFMUstate), then many branches started from it
-on the workers (fmi2DeSerializeFMUstate + fmi2SetFMUstate), each with its own seeded Dryden gust
-and altitude command. A few control runs re-fly the same branches from t = 0 (soak and branch in
-one instance): their wall time against the branches' measures the speed-up, and their results must
-equal the branches' bit for bit (column ``identical_to_branch``).
+"""Branch study: one run to a saved point (a calm soak of ``soak_s`` at the trim, closed loop), its
+FMU state serialized (fmi2GetFMUstate + fmi2SerializeFMUstate), then many branches started from it
+on the workers (fmi2DeSerializeFMUstate + fmi2SetFMUstate), each with its own altitude command and
+the FMU's own Dryden turbulence switched on at the branch time: ``turbulence_intensity`` and
+``turbulence_seed`` (the branch's seed) are tunable, and set between steps they start the
+turbulence afresh at that communication point, stationary, a function of the seed and the time
+since the change alone (the manual's Using page). A few control runs re-fly the same branches
+from t = 0 (soak and branch in one instance): their wall time against the branches' measures the
+speed-up, and their results must equal the branches' bit for bit (column ``identical_to_branch``).
 
 Vehicle: the default configuration (the saved state names its configuration, and a deserialized
 state rebuilds the simulation from it), ``constant_mass = true`` as in the README's two-hour
@@ -17,7 +20,7 @@ import numpy as np
 
 from .flight import fly
 from .fmu import RunFailed, handle
-from .montecarlo import STEP_S, gust_for
+from .montecarlo import STEP_S, fmu_seed
 from .rows import failed_row, ok_row
 
 FT = 0.3048
@@ -58,10 +61,9 @@ def run_base(ref, spec):
 
 
 def _branch(inst, spec, record):
-    y = inst.get(["velocity"])
-    n = int(round(spec.branch_s / STEP_S))
-    gust = gust_for(spec.seed, spec.gust_sigma_m_s, y["velocity"], n)
-    return fly(inst, spec.branch_s, STEP_S, gust, spec.command_delta_altitude_ft * FT, record)
+    """The branch from inst's present point: the turbulence of the branch's seed on from here."""
+    inst.set({"turbulence_seed": fmu_seed(spec.seed), "turbulence_intensity": spec.gust_sigma_m_s})
+    return fly(inst, spec.branch_s, STEP_S, spec.command_delta_altitude_ft * FT, record)
 
 
 def run(ref, spec, state=None, state_time=None, record=False):
@@ -102,7 +104,7 @@ def specs(
     gust_sigma_m_s=1.0,
     command_sigma_ft=100.0,
 ):
-    """n branches (seeded gust, altitude command drawn N(0, command_sigma_ft)) and `reruns`
+    """n branches (seeded turbulence, altitude command drawn N(0, command_sigma_ft)) and `reruns`
     control runs from t = 0 that repeat the first `reruns` branches."""
     from .montecarlo import seeds
 

@@ -1,5 +1,5 @@
-"""A closed-loop flight of one FMU instance through a gust and an altitude command, reduced to
-the statistics the Monte Carlo and branch studies report."""
+"""A closed-loop flight of one FMU instance through the FMU's own turbulence and an altitude
+command, reduced to the statistics the Monte Carlo and branch studies report."""
 
 import re
 
@@ -24,12 +24,11 @@ SURFACE = [f"surface_temperature_{i}" for i in range(1, N_STATIONS + 1)]
 STRUCTURE = [f"structure_temperature_{i}" for i in range(1, N_STATIONS + 1)]
 
 
-def fly(inst, duration_s, dt, gust, command_delta_altitude_m=0.0, record=False):
-    """Steps `inst` for `duration_s` from inst.time with `gust` (array, one value a step, m/s) as
-    gust_vertical_velocity, or None for none (the FMU's own turbulence, if it is on, still
-    acts), and the altitude set-point moved by `command_delta_altitude_m`. The gust rms reported
-    is that of the vertical air-mass velocity the vehicle met: the input plus the FMU's
-    turbulence_vertical_velocity.
+def fly(inst, duration_s, dt, command_delta_altitude_m=0.0, record=False):
+    """Steps `inst` for `duration_s` from inst.time through the FMU's own turbulence (when it is
+    on; the gust input gust_vertical_velocity is left at 0), the altitude set-point moved by
+    `command_delta_altitude_m`. The gust rms reported is that of the FMU's
+    turbulence_vertical_velocity the vehicle met.
 
     Returns (results, reason, trace): the statistics (over the part flown), the FMU's reason if a
     step failed (the vehicle left the envelope) else "", and with `record` the outputs of every
@@ -42,8 +41,8 @@ def fly(inst, duration_s, dt, gust, command_delta_altitude_m=0.0, record=False):
     y0 = dict(zip(names, inst.get_reals(vrs)))
     rows = []
     reason = ""
-    for k in range(n):
-        inst.slave.setReal(vr_in, [0.0 if gust is None else float(gust[k]), command_delta_altitude_m])
+    inst.slave.setReal(vr_in, [0.0, command_delta_altitude_m])
+    for _ in range(n):
         try:
             inst.step(dt)
         except RunFailed as e:
@@ -68,14 +67,7 @@ def fly(inst, duration_s, dt, gust, command_delta_altitude_m=0.0, record=False):
             peak_structure_temperature_k=float(max(np.max(col[s]) for s in STRUCTURE)),
             omega1_start=float(y0["omega_1"]),
             omega1_drop_pct=float(100.0 * (y0["omega_1"] - col["omega_1"][-1]) / y0["omega_1"]),
-            gust_rms_m_s=float(
-                np.sqrt(
-                    np.mean(
-                        (col["turbulence_vertical_velocity"] + (0.0 if gust is None else np.asarray(gust[: len(a)])))
-                        ** 2
-                    )
-                )
-            ),
+            gust_rms_m_s=float(np.sqrt(np.mean(col["turbulence_vertical_velocity"] ** 2))),
         )
     trace = a[:, : 1 + len(TRACE) + len(SURFACE)] if record else None
     return results, reason, trace

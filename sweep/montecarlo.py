@@ -21,7 +21,6 @@ import numpy as np
 from . import uncertain
 from .flight import fly
 from .fmu import RunFailed, handle
-from .gust import DrydenVertical
 from .rows import failed_row, ok_row
 
 FT = 0.3048
@@ -82,11 +81,6 @@ def fmu_seed(seed):
     return seed - (1 << 32) if seed >= 1 << 31 else seed
 
 
-def gust_for(seed, sigma, airspeed, n):
-    g = DrydenVertical(sigma, airspeed, STEP_S, np.random.SeedSequence([seed, 1]))
-    return g.sample(n)
-
-
 def run(ref, spec, record=False):
     """One closed-loop run: a row (ok, or failed with the FMU's reason: no trim, left the
     envelope). With `record`, (row, trace)."""
@@ -110,7 +104,7 @@ def run(ref, spec, record=False):
         }
         with h.instance(params, config=cfg) as inst:
             pre = inst.get(["trim_velocity", "trim_elevator", "cg_station", "mass"])
-            results, reason, trace = fly(inst, spec.duration_s, STEP_S, None, record=record)
+            results, reason, trace = fly(inst, spec.duration_s, STEP_S, record=record)
         limit = h.base_config["simulation"]["control_surface_limit_deg"]
         results.update(
             trim_elevator_deg=float(np.degrees(pre["trim_elevator"])),

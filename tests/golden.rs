@@ -3,8 +3,10 @@
 //! `tests/data/default_experiment.golden` holds every Real variable of the FMU at every tenth
 //! communication point of the default experiment (0-20 s, h = 0.01 s, the shipped
 //! `resources/vehicle.json`) with the default scenario's 1 deg elevator doublet
-//! (`scripts/scenario.py`: +1 deg from t = 2 s, -1 deg from 3 s, zero from 4 s). Refactorings must
-//! leave it unchanged to the last bit. A change that alters results on purpose (physics, integrator)
+//! (`scripts/scenario.py`: +1 deg from t = 2 s, -1 deg from 3 s, zero from 4 s), the default
+//! actuator dynamics on; `tests/data/default_experiment_ideal_actuators.golden` is the same run
+//! with the ideal actuators (`actuator_dynamics = false`, the papers' model). Refactorings must
+//! leave both unchanged to the last bit. A change that alters results on purpose (physics, integrator)
 //! re-records it in the same commit with
 //!
 //! ```sh
@@ -31,18 +33,17 @@ const GOLDEN: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
     "/tests/data/default_experiment.golden"
 );
-/// The same experiment with the actuator dynamics on (`actuator_dynamics = true`; the default
-/// is the ideal actuators, whose run is the default golden: the model without actuators bit
-/// for bit).
-const GOLDEN_ACTUATORS: &str = concat!(
+/// The same experiment with the ideal actuators (`actuator_dynamics = false`): the commanded
+/// controls act at once, the model without actuator states bit for bit.
+const GOLDEN_IDEAL: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
-    "/tests/data/default_experiment_actuators.golden"
+    "/tests/data/default_experiment_ideal_actuators.golden"
 );
 
-/// The run as text (with the actuator dynamics on or the ideal actuators): a header of variable
+/// The run as text (the default actuator dynamics, or the ideal actuators): a header of variable
 /// names, then `time v1 v2 ...` rows, each number in Rust's shortest round-trip form (so equal
 /// text means equal bits).
-fn run_default_experiment(actuators: bool) -> String {
+fn run_default_experiment(ideal_actuators: bool) -> String {
     let names: Vec<String> = fmu::variables()
         .into_iter()
         .filter(|v| v.ty == "Real")
@@ -52,10 +53,9 @@ fn run_default_experiment(actuators: bool) -> String {
     let elevator = fmu::vr("delta_elevator");
     let uri = fmu::resource_uri();
     let mut f = Fmu::instantiate("golden", Some(&uri)).expect("instantiate");
-    assert_eq!(
-        f.set_boolean(&[fmu::vr("actuator_dynamics")], &[actuators]),
-        OK
-    );
+    if ideal_actuators {
+        assert_eq!(f.set_boolean(&[fmu::vr("actuator_dynamics")], &[false]), OK);
+    }
     f.initialize(0.0);
     let mut out = String::from("time ");
     out.push_str(&names.join(" "));
@@ -98,16 +98,16 @@ fn regress_default_experiment_bit_identical() {
     compare(GOLDEN, &now);
 }
 
-/// The default experiment with the actuator dynamics on, recorded (BLESS=1 re-records it with
-/// the default golden).
+/// The default experiment with the ideal actuators, recorded (BLESS=1 re-records it with the
+/// default golden).
 #[test]
-fn regress_default_experiment_with_actuators_bit_identical() {
+fn regress_default_experiment_with_ideal_actuators_bit_identical() {
     let now = run_default_experiment(true);
     if std::env::var_os("BLESS").is_some() {
-        std::fs::write(GOLDEN_ACTUATORS, &now).unwrap();
+        std::fs::write(GOLDEN_IDEAL, &now).unwrap();
         return;
     }
-    compare(GOLDEN_ACTUATORS, &now);
+    compare(GOLDEN_IDEAL, &now);
 }
 
 /// Panics unless `now` equals the golden file `path` row by row, naming the first differences.

@@ -16,11 +16,13 @@ use HypersonicVehicle::model::vehicle::{default_scenario, Inputs, Scenario, Simu
 const STEPS: usize = 2000;
 
 /// The third mode no worse than RK4 at 0.01 s (its 1.3e-2 of its excursion; measured
-/// 4.1e-4 with the exponential integrator, 3.4e-2 with RK4 on this vehicle).
+/// 4.5e-4 with the exponential integrator, 3.0e-3 with RK4 on this vehicle with its default
+/// actuators, which smooth the doublet's steps; 4.1e-4 and 3.4e-2 with the ideal actuators).
 const MODE3_TARGET: f64 = 1.3e-2;
-/// The rigid-body states within 3e-5 of their excursions (RK4 at 0.01 s: 3.0e-5 on
-/// pitch rate; the exponential integrators, measured: 2.3e-7 (h) to 2.2e-6 (Q); at 0.01 s
-/// communication steps the error-controlled one is the fixed-step one bit for bit).
+/// The rigid-body states within 3e-5 of their excursions (RK4 at 0.01 s with the ideal
+/// actuators: 3.0e-5 on pitch rate; the exponential integrators, measured with the default
+/// actuators: 2.7e-6 (alpha) to 2.1e-5 (Q), with the ideal ones 2.3e-7 (h) to 2.2e-6 (Q); at
+/// 0.01 s communication steps the error-controlled one is the fixed-step one bit for bit).
 const RIGID_TARGET: f64 = 3e-5;
 
 /// Every how many communication points the dynamic-propulsion reference is recorded.
@@ -153,8 +155,10 @@ fn ref_exponential_integrator_meets_the_accuracy_targets() {
 /// The error-controlled exponential integrator (the default) at communication steps of 0.05
 /// and 0.1 s, where its steps grow beyond integrator_step between the doublet's input steps,
 /// against the RK4 reference at the common points: the same targets (measured at
-/// integrator_tolerance 1e-6: rigid body 1.0e-6 (V) to 3.6e-6 (Q) at 0.05 s, 8.4e-7 to 2.8e-6
-/// at 0.1 s; eta_3 4.7e-4; the fixed-step method at integrator_step 0.05 s: Q 2.5e-4).
+/// integrator_tolerance 1e-6 with the default actuators: rigid body 4.5e-6 (alpha) to 2.0e-5
+/// (Q) at 0.05 s, 4.5e-6 (alpha) to 1.7e-5 (h) at 0.1 s, eta_3 2.6e-4; with the ideal ones
+/// 1.0e-6 (V) to 3.6e-6 (Q) at 0.05 s, 8.4e-7 to 2.8e-6 at 0.1 s, eta_3 4.7e-4; the
+/// fixed-step method at integrator_step 0.05 s: Q 2.5e-4).
 #[test]
 #[ignore = "slow: 40 000 reference RK4 steps; run with cargo test --release -- --ignored"]
 fn ref_error_controlled_exponential_meets_the_targets_at_long_communication_steps() {
@@ -176,8 +180,9 @@ fn ref_error_controlled_exponential_meets_the_targets_at_long_communication_step
 
 /// The same targets with an input that changes at every communication point (the doublet plus
 /// [`every_step`]): the exponential integrator moves its history onto each new input instead
-/// of restarting (measured: rigid body 6e-7 (alpha) to 2.4e-6 (h), eta_3 4.0e-4 of the
-/// excursions; RK4: 2.6e-5 (Q), 3.3e-2).
+/// of restarting (measured with the default actuators: rigid body 2.9e-6 (alpha) to 2.1e-5
+/// (Q), eta_3 4.5e-4 of the excursions, RK4 2.3e-6 (Q), 2.7e-3; with the ideal ones 6e-7
+/// (alpha) to 2.4e-6 (h), eta_3 4.0e-4, RK4 2.6e-5 (Q), 3.3e-2).
 #[test]
 #[ignore = "slow: 40 000 reference RK4 steps; run with cargo test --release -- --ignored"]
 fn ref_exponential_integrator_meets_the_targets_with_an_input_changing_every_step() {
@@ -206,9 +211,10 @@ fn dynamic_reference() -> Vec<Row> {
 
 /// `dynamic_propulsion = true` at the default 0.01 s step: RK4 there stops at 0.03 s (the duct's
 /// millisecond dynamics are beyond its stability limit); both exponential integrators meet the
-/// accuracy rule of the default step (3e-5 of the rigid-body excursions) against RK4 at 1e-5 s (measured: rigid body 2.3e-7 (h) to 2.0e-6 (Q),
-/// eta_3 4.3e-4 of the excursions; the error-controlled one at 0.05 s communication steps the
-/// same within 3.2e-7 (h), with steps of 0.01 s through the doublet's response, 2-6 s, and of
+/// accuracy rule of the default step (3e-5 of the rigid-body excursions) against RK4 at
+/// 1e-5 s (measured with the default actuators: rigid body 2.7e-6 (alpha) to 1.9e-5 (Q), eta_3
+/// 2.6e-4 of the excursions; with the ideal ones 2.3e-7 (h) to 2.0e-6 (Q), eta_3 4.3e-4; the
+/// error-controlled one at 0.05 s communication steps the same within 1.3e-6 (h), with steps of 0.01 s through the doublet's response, 2-6 s, and of
 /// 0.025-0.05 s before and after it).
 #[test]
 #[ignore = "release: 20 s of the default experiment; run with cargo test --release -- --ignored"]
@@ -219,9 +225,9 @@ fn ref_dynamic_propulsion_at_the_default_step() {
         let e = errors(r.iter().step_by(RECORD_EVERY), &reference);
         show(&format!("method {method}, dynamic propulsion"), &e, 11);
         assert_targets(&e);
-        // The duct states themselves (no acceptance bound; measured 1.3e-4 to 1.8e-4 of
-        // their excursions, the largest just after the doublet's steps; this bound guards
-        // that level).
+        // The duct states themselves (no acceptance bound; measured 2.0e-5 to 4.0e-5 of
+        // their excursions with the default actuators, 1.3e-4 to 1.8e-4 with the ideal ones,
+        // the largest just after the doublet's steps; this bound guards that level).
         for (n, v) in NAMES.iter().zip(&e).skip(8) {
             assert!(*v < 4e-4, "{n}: {v:.3e} of its excursion");
         }

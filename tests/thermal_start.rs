@@ -9,7 +9,9 @@ use HypersonicVehicle::model::config::{
 };
 use HypersonicVehicle::model::constants::M_PER_FT;
 use HypersonicVehicle::model::thermal::Thermal;
-use HypersonicVehicle::model::vehicle::{default_scenario, Inputs, Scenario, Simulation};
+use HypersonicVehicle::model::vehicle::{
+    default_scenario, Inputs, Scenario, Simulation, WALL_TOL_K,
+};
 
 /// The default experiment's communication step (s).
 const H: f64 = 0.01;
@@ -112,7 +114,14 @@ fn analytic_elevator_pulse_grows_at_the_unstable_root() {
 /// than the fastest the skin can heat, the convective flux into the cold wall over the heat
 /// capacity of the outer node alone (no conduction, no radiation), times the step. (Before,
 /// the whole interval's rise arrived in one step.) The bare plant from the default start (SAS
-/// off, constant mass) keeps its surface to 1e-9 K per step: a stationary start.
+/// off, constant mass) is a stationary start: its wall begins within the coupled iterations'
+/// tolerance `WALL_TOL_K` of its balance under the trimmed flow, and relaxing towards it moves
+/// the surface by less than that distance over a thermal interval, spread linearly over the
+/// interval's steps; so no more than `WALL_TOL_K * H / thermal_update_interval` (1e-8 K) per
+/// step. (Measured: 9.6e-10 K over the first interval, 2.1e-10 K by the third, with either
+/// actuator option; with the tolerance set to 1e-9 K, 2e-12 K, so the wall's residual imbalance
+/// is the cause. The flight's own departure from the trim, 1e-11 rad of alpha in 3 s, moves the
+/// heating far less.)
 #[test]
 fn analytic_wall_temperatures_are_continuous_in_time() {
     let th = Thermal::from_config(&parse(DEFAULT_VEHICLE_JSON).unwrap()).unwrap();
@@ -132,10 +141,11 @@ fn analytic_wall_temperatures_are_continuous_in_time() {
         .fold(0.0, f64::max);
     let heating_bound = q_max / capacity * H;
     let (_, bare_sc) = bare(false);
+    let stationary_bound = WALL_TOL_K * H / bare_sc.thermal_update_interval;
     for (name, sc, bound) in [
         ("cold", cold_sc, heating_bound),
         ("default", default_scenario(), heating_bound),
-        ("default, bare plant", bare_sc, 1e-9),
+        ("default, bare plant", bare_sc, stationary_bound),
     ] {
         let mut s = sim(DEFAULT_VEHICLE_JSON, &sc);
         let mut prev = s.outputs().surface_temperature;

@@ -8,6 +8,11 @@ use support::fmu::{self, Fmu, ERROR, OK};
 
 /// An initialized FMU with the turbulence of `seed` at `sigma_w` m/s and `integrator_method`.
 fn turbulent(seed: i32, sigma_w: f64, method: i32) -> Fmu {
+    turbulent_from(seed, sigma_w, method, 0.0)
+}
+
+/// [`turbulent`], initialized at `start_s`.
+fn turbulent_from(seed: i32, sigma_w: f64, method: i32, start_s: f64) -> Fmu {
     let uri = fmu::resource_uri();
     let mut f = Fmu::instantiate("turbulence", Some(&uri)).expect("instantiate");
     assert_eq!(
@@ -19,7 +24,7 @@ fn turbulent(seed: i32, sigma_w: f64, method: i32) -> Fmu {
         f.set_integer(&[fmu::vr("integrator_method")], &[method]),
         OK
     );
-    f.initialize(0.0);
+    f.initialize(start_s);
     f
 }
 
@@ -170,6 +175,8 @@ fn ref_bad_disturbance_parameters_refused() {
     for (name, value) in [
         ("turbulence_intensity", -1.0),
         ("turbulence_intensity", f64::NAN),
+        // at or above the airspeed (2392 m/s at the default trim)
+        ("turbulence_intensity", 2500.0),
         ("turbulence_scale_length_vertical", f64::INFINITY),
         ("discrete_gust_length", 0.0),
     ] {
@@ -202,4 +209,94 @@ fn ref_bad_disturbance_parameters_refused() {
             assert!(f.log_text().contains(name), "{}", f.log_text());
         }
     }
+}
+
+/// `turbulence_intensity` and `turbulence_seed` are tunable: set between steps, they start the
+/// turbulence afresh at that communication point, as an initialization there would. After a
+/// calm 0.5 s, seed 9 at 3 m/s switched on gives over the next second the turbulence outputs
+/// of an FMU initialized at t = 0.5 s with them, to the bit, whatever the communication steps
+/// before and after; the same after a serialize / deserialize into an instance initialized
+/// calm and into one not initialized, which rebuilds the simulation for the saved parameters
+/// (the state holds the new grid's origin; the initialization is calm, so the rebuild does
+/// not depend on the turbulence parameters); setting the values in force again changes
+/// nothing; another seed differs; a negative intensity is refused, naming it, and the
+/// turbulence flies on unchanged.
+#[test]
+fn regress_tunable_turbulence_starts_afresh_at_the_change() {
+    let intensity = fmu::vr("turbulence_intensity");
+    let seed = fmu::vr("turbulence_seed");
+    let switch_on = |f: &Fmu, s: i32| {
+        assert_eq!(f.set_integer(&[seed], &[s]), OK);
+        assert_eq!(f.set_real(&[intensity], &[3.0]), OK);
+    };
+    let calm = |h: f64| {
+        let mut f = turbulent(9, 0.0, 7);
+        let zeros = record(&mut f, h, (0.5 / h).round() as usize);
+        assert!(zeros.iter().all(|r| *r == [0, 0]));
+        f
+    };
+    let reference = record(&mut turbulent_from(9, 3.0, 7, 0.5), 0.01, 100);
+    assert_eq!(reference.len(), 20);
+    assert!(reference.iter().all(|r| r[0] != 0 && r[1] != 0));
+    for (before, after) in [(0.01f64, 0.01f64), (0.05, 0.005), (0.005, 0.05)] {
+        let mut f = calm(before);
+        switch_on(&f, 9);
+        let steps = (1.0 / after).round() as usize;
+        assert_eq!(
+            record(&mut f, after, steps),
+            reference,
+            "h {before}, {after}"
+        );
+    }
+    // saved 0.4 s after the change, continued in a calm instance from the serialized bytes
+    let mut f = calm(0.01);
+    switch_on(&f, 9);
+    let mut first = record(&mut f, 0.01, 40);
+    let (s, st) = f.get_state();
+    assert_eq!(s, OK);
+    let (s, bytes) = f.serialize(st);
+    assert_eq!(s, OK);
+    assert_eq!(f.free_state(st), OK);
+    let uri = fmu::resource_uri();
+    let fresh = Fmu::instantiate("fresh", Some(&uri)).expect("instantiate");
+    let flight = [fmu::vr("alpha"), fmu::vr("altitude"), fmu::vr("eta_1")];
+    let mut flights = Vec::new();
+    for (name, mut g) in [("calm", turbulent(1, 0.0, 7)), ("uninitialized", fresh)] {
+        let (s, st) = g.deserialize(&bytes);
+        assert_eq!(s, OK);
+        assert_eq!(g.set_state(st), OK, "{}", g.log_text());
+        assert_eq!(g.free_state(st), OK);
+        g.t = f.t;
+        let mut again = first.clone();
+        again.extend(record(&mut g, 0.01, 60));
+        assert_eq!(
+            again, reference,
+            "after deserialize into the {name} instance"
+        );
+        flights.push((name, g.get_real(&flight).1));
+    }
+    // the values in force set again: no change; a bad intensity: refused, no change
+    switch_on(&f, 9);
+    assert_eq!(f.set_real(&[intensity], &[-1.0]), ERROR);
+    if fmu::CAPTURES_LOG {
+        assert!(
+            f.log_text().contains("turbulence_intensity"),
+            "{}",
+            f.log_text()
+        );
+    }
+    assert_eq!(f.get_real(&[intensity]).1, vec![3.0]);
+    first.extend(record(&mut f, 0.01, 60));
+    assert_eq!(first, reference, "after setting the same values");
+    // the flight itself, not only the turbulence, continues to the bit
+    let flown = f.get_real(&flight).1;
+    for (name, g) in flights {
+        assert_eq!(
+            g, flown,
+            "flight after deserialize into the {name} instance"
+        );
+    }
+    let mut other = calm(0.01);
+    switch_on(&other, 10);
+    assert_ne!(record(&mut other, 0.01, 100), reference);
 }

@@ -210,7 +210,9 @@ impl Vehicle {
         fmi2OK
     }
 
-    fn after_set(&mut self, tunable_only: bool, mode: Mode) {
+    /// The simulation takes what was set; an error (a tunable parameter it refuses) leaves it
+    /// as it was.
+    fn after_set(&mut self, tunable_only: bool, mode: Mode) -> Result<(), String> {
         if matches!(mode, Mode::Instantiated | Mode::InitializationMode) {
             self.dirty = true;
         } else if tunable_only {
@@ -221,9 +223,10 @@ impl Vehicle {
                 &self.values.strings,
             );
             if let Some(sim) = &mut self.sim {
-                sim.set_tunable(&scenario);
+                sim.set_tunable(&scenario).map_err(|e| e.to_string())?;
             }
         }
+        Ok(())
     }
 
     /// Shared body of the fmi2Set* functions: every reference and value is checked before any
@@ -249,12 +252,25 @@ impl Vehicle {
                 return self.err(&format!("{func}: {} = {v:?} is not finite", info.name));
             }
         }
-        let mut tunable = false;
+        let tunable = vrs
+            .iter()
+            .any(|&vr| table[vr as usize].causality == Causality::Parameter);
+        // a parameter the simulation may refuse: what it replaces, to put back then
+        let before: Vec<T> = if tunable {
+            let old = slot(&mut self.values);
+            vrs.iter().map(|&vr| old[vr as usize].clone()).collect()
+        } else {
+            Vec::new()
+        };
         for (&vr, v) in vrs.iter().zip(vals) {
-            tunable |= table[vr as usize].causality == Causality::Parameter;
             slot(&mut self.values)[vr as usize] = v.clone();
         }
-        self.after_set(tunable, at.mode);
+        if let Err(e) = self.after_set(tunable, at.mode) {
+            for (&vr, v) in vrs.iter().zip(before).rev() {
+                slot(&mut self.values)[vr as usize] = v;
+            }
+            return self.err(&format!("{func}: {e}"));
+        }
         fmi2OK
     }
 
@@ -304,7 +320,7 @@ impl Vehicle {
                             .map_err(|e| e.to_string())?
                     }
                 };
-                sim.set_tunable(&scenario);
+                sim.set_tunable(&scenario).map_err(|e| e.to_string())?;
                 state_io::restore_simulation(reader, &mut sim, &vars::inputs_from(&values.reals))?;
                 let mut reals = values.reals.clone();
                 let (mut ints, mut bools) = (values.integers.clone(), values.booleans.clone());

@@ -14,10 +14,11 @@
 //! deflection itself may overshoot a limit by the step response's overshoot,
 //! exp(-pi zeta / sqrt(1 - zeta^2)): 4.6 % of the step at zeta = 0.7).
 //!
-//! Bolender and Doman's flexible-vehicle study concludes that the actuator bandwidth should
-//! be about 20 rad/s, with the first bending mode (18 rad/s fully fuelled) below it (M. A.
-//! Bolender, D. B. Doman, "Nonlinear Longitudinal Dynamical Model of an Air-Breathing
-//! Hypersonic Vehicle", Journal of Spacecraft and Rockets 44(2), 2007).
+//! Doman's conclusions on the flexible vehicle put the actuator bandwidth at 20 rad/s, with the
+//! low-frequency flexible mode (18 rad/s fully fuelled) below it: "possible interactions between
+//! structural dynamics and control system" (D. B. Doman, "Modeling and Control Challenges for
+//! Airbreathing Hypersonic Vehicles", slides, SAE Aerospace Guidance & Control Committee
+//! meeting, Air Force Research Laboratory, 2007).
 
 /// A second-order actuator with rate and position limits.
 #[derive(Debug, Clone, Copy, PartialEq)]

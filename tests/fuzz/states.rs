@@ -169,8 +169,11 @@ impl Fuzzer {
                 // after an extreme input was set was refused, because the restore's output
                 // evaluation failed there; fixed in Simulation::restore).
                 self.tally.valid_states_refused += 1;
+                let said = (self.slots[k].fmu.as_ref())
+                    .and_then(|f| f.log.lock().unwrap().last().map(|(_, m)| m.clone()))
+                    .unwrap_or_default();
                 self.fail(format!(
-                    "a state the FMU saved itself was refused (status {s})"
+                    "a state the FMU saved itself was refused (status {s}: {said})"
                 ));
             }
             return s;

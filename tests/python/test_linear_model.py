@@ -14,8 +14,17 @@ import linear_model as lm
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent.parent
 
-# Mode names of the default vehicle (3 retained modes, ideal actuators): 11 poles.
-EXPECTED_MODES = {"short period": 2, "phugoid": 2, "altitude": 1, "bending 1": 2, "bending 2": 2, "bending 3": 2}
+# Mode names of the default vehicle (3 retained modes; the default actuators: the surfaces'
+# second-order pair and the fuel valve's lag): 14 poles.
+EXPECTED_MODES = {
+    "short period": 2,
+    "phugoid": 2,
+    "altitude": 1,
+    "bending 1": 2,
+    "bending 2": 2,
+    "bending 3": 2,
+    "actuator": 3,
+}
 
 
 def tool(tmp_path, *args):

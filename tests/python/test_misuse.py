@@ -218,6 +218,12 @@ CASES = [
     ("minus_inf_parameter_in_init", "init", lambda i, md: i.set_real([vr(md, "trim_mach")], [-math.inf]), "not finite"),
     ("nan_tunable_parameter", "stepping", lambda i, md: i.set_real([vr(md, "sas_k_q")], [math.nan]), "not finite"),
     (
+        "negative_tunable_turbulence_intensity",
+        "stepping",
+        lambda i, md: i.set_real([vr(md, "turbulence_intensity")], [-1.0]),
+        "turbulence_intensity must not be negative",
+    ),
+    (
         "nan_after_a_valid_input",
         "stepping",
         lambda i, md: i.set_real([vr(md, "delta_elevator"), vr(md, "delta_canard")], [0.01, math.nan]),

@@ -1,7 +1,7 @@
 """The sweep tool (python -m sweep) on a LocalCluster of two workers: every study gives exactly the
 rows of a serial loop over the same seeds, a worker killed mid-study loses no row, a branch from a
-deserialized state is bit-identical to continuing the original run; and the analytic pieces (the
-Dryden filter, the Rayleigh choking limit)."""
+deserialized state is bit-identical to continuing the original run, each branch in the FMU's own
+turbulence of its seed switched on at the branch time; and the Rayleigh choking limit."""
 
 import os
 import signal
@@ -13,7 +13,6 @@ from sweep import branch, choking, studies
 from sweep.__main__ import main as sweep_main
 from sweep.engine import close, connect
 from sweep.fmu import FmuRef, handle
-from sweep.gust import DrydenVertical
 
 os.environ.setdefault("SWEEP_NO_BAR", "1")
 
@@ -93,6 +92,10 @@ def test_branch_study_on_two_workers_equals_the_serial_loop(ref, client, tmp_pat
     first = _model(rows[0])
     first.pop("from_zero"), first.pop("run_id")
     assert rerun == first
+    # Each branch flies the FMU's turbulence of its own seed, switched on at the branch time
+    # from a calm soak: distinct, non-zero rms
+    branch_rms = [r["gust_rms_m_s"] for r in rows[:BRANCHES]]
+    assert len(set(branch_rms)) == BRANCHES and min(branch_rms) > 0, branch_rms
     df, info = studies.branch_report(rows, 1.0, tmp_path, "test", 0.0)
     assert info["re-runs identical to their branch"] == "1/1"
     _reported(df, tmp_path, "branch")
@@ -134,19 +137,6 @@ def test_a_worker_killed_during_a_study_loses_no_result(ref):
     assert [r["run_id"] for r in rows] == list(range(runs))
     assert all(r["status"] == "ok" for r in rows), [r["reason"] for r in rows]
     _same_rows(rows, studies.run_montecarlo(ref, None, 5, runs, **kw))
-
-
-def test_analytic_dryden_filter_is_stationary_at_the_requested_sigma():
-    sigma = 1.7
-    g = DrydenVertical(sigma, 2400.0, 0.01, 3)
-    # Exact discretization: Phi P Phi^T + Qd = P (the stationary covariance propagates to itself).
-    np.testing.assert_allclose(g.phi @ g.p @ g.phi.T + g.qd, g.p, rtol=1e-12, atol=1e-15)
-    np.testing.assert_allclose((g.c @ g.p @ g.c.T).item(), sigma**2, rtol=1e-12)
-    # Sample variance of 2e5 samples; correlation time T = 533 m / 2400 m/s = 0.22 s, i.e. about
-    # 4500 independent samples: standard error of the variance about sqrt(2/4500) = 2 %, so 10 %.
-    SAMPLE_VARIANCE_TOLERANCE = 0.10
-    w = g.sample(200_000)
-    assert abs(w.var() / sigma**2 - 1) < SAMPLE_VARIANCE_TOLERANCE
 
 
 def test_analytic_rayleigh_choking_ratio():

@@ -1,6 +1,7 @@
 """The sweep on a cluster of separate processes: a `dask scheduler` and `dask worker` processes
 on 127.0.0.1 started by the test give the serial loop's rows exactly (the Monte Carlo study on
-the FMU's turbulence); the same over `tls://` with a throwaway CA and certificates made here by
+the FMU's turbulence, and the branch study, whose branches switch the turbulence of their seeds
+on at the branch time of a deserialized state); the same over `tls://` with a throwaway CA and certificates made here by
 openssl, and a client without a certificate of that CA is refused (plain TCP, or a certificate
 of another CA)."""
 
@@ -17,10 +18,11 @@ from sweep.engine import close, connect, tls_security
 from sweep.fmu import FmuRef
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from test_sweep import MC_RUNS, MC_SECONDS, _same_rows  # noqa: E402
+from test_sweep import BRANCH_S, BRANCHES, MC_RUNS, MC_SECONDS, SOAK_S, _same_rows  # noqa: E402
 
 DASK = pathlib.Path(sys.executable).parent / "dask"
 KW = dict(duration_s=MC_SECONDS, gust_sigma_m_s=2.0)
+BRANCH_KW = dict(soak_s=SOAK_S, branch_s=BRANCH_S)
 
 
 def _openssl(*args, cwd):
@@ -157,7 +159,8 @@ def serial_rows(ref):
     return studies.run_montecarlo(ref, None, 7, MC_RUNS, **KW)
 
 
-def _rows_on(cluster, ref, security=None):
+def _rows_on(cluster, ref, security=None, branches=False):
+    """The Monte Carlo rows (with `branches`, also the branch study's rows) on `cluster`."""
     from distributed import Client
 
     # the workers first: connect() ships the package and the FMU to the workers it finds
@@ -165,7 +168,10 @@ def _rows_on(cluster, ref, security=None):
         c.wait_for_workers(2, timeout=120)
     client = connect(cluster.address, ref=ref, security=security)
     try:
-        return studies.run_montecarlo(ref, client, 7, MC_RUNS, **KW)
+        rows = studies.run_montecarlo(ref, client, 7, MC_RUNS, **KW)
+        if not branches:
+            return rows
+        return rows, studies.run_branch(ref, client, 3, BRANCHES, 1, **BRANCH_KW)[0]
     finally:
         close(client)
 
@@ -174,7 +180,9 @@ def test_separate_process_cluster_equals_the_serial_loop(ref, serial_rows, tmp_p
     c = Cluster(tmp_path)
     try:
         assert c.address.startswith("tcp://127.0.0.1:")
-        _same_rows(_rows_on(c, ref), serial_rows)
+        rows, branch_rows = _rows_on(c, ref, branches=True)
+        _same_rows(rows, serial_rows)
+        _same_rows(branch_rows, studies.run_branch(ref, None, 3, BRANCHES, 1, **BRANCH_KW)[0])
     finally:
         c.stop()
 

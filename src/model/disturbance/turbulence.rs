@@ -5,7 +5,7 @@
 //! integrator's sub-steps, or a save and restore in between.
 //!
 //! The samples from the last committed point on are kept in a buffer; what is saved is the
-//! committed sample's index and filter state ([`TurbulenceState`]).
+//! grid's origin and the committed sample's index and filter state ([`TurbulenceState`]).
 
 use super::dryden::{DrydenShaping, ShapingState};
 use super::random::Stream;
@@ -15,10 +15,11 @@ use super::random::Stream;
 /// ulps off the grid point).
 const GRID_SNAP: f64 = 1e-9;
 
-/// What of the turbulence evolves: the sample index of the committed point and the filter
-/// state there.
+/// What of the turbulence evolves: the time of sample 0 (the grid's origin, s), the sample
+/// index of the committed point and the filter state there.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct TurbulenceState {
+    pub t0_s: f64,
     pub index: u64,
     pub filter: ShapingState,
 }
@@ -27,8 +28,6 @@ pub struct TurbulenceState {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Turbulence {
     shaping: DrydenShaping,
-    /// Time of sample 0 (s).
-    t0_s: f64,
     /// Draws of the initial state and of the steps.
     start: Stream,
     steps: Stream,
@@ -44,10 +43,10 @@ impl Turbulence {
     pub fn new(shaping: DrydenShaping, seed: u64, t0_s: f64) -> Turbulence {
         let mut t = Turbulence {
             shaping,
-            t0_s,
             start: Stream::new(seed, 0),
             steps: Stream::new(seed, 1),
             state: TurbulenceState {
+                t0_s,
                 index: 0,
                 filter: [0.0; 3],
             },
@@ -72,7 +71,7 @@ impl Turbulence {
     /// The grid position of time `t_s`: (index, fraction in [0, 1)), the fraction 0 within
     /// [`GRID_SNAP`] of a grid point; None before sample 0 or not finite.
     fn position(&self, t_s: f64) -> Option<(u64, f64)> {
-        let s = (t_s - self.t0_s) / self.shaping.h_s;
+        let s = (t_s - self.state.t0_s) / self.shaping.h_s;
         let r = s.round();
         let s = if (s - r).abs() <= GRID_SNAP * r.abs().max(1.0) {
             r
@@ -90,6 +89,7 @@ impl Turbulence {
     fn sample(&mut self, k: u64) -> ShapingState {
         if k < self.state.index {
             self.state = TurbulenceState {
+                t0_s: self.state.t0_s,
                 index: 0,
                 filter: self.start_filter(),
             };
@@ -151,7 +151,11 @@ impl Turbulence {
         let filter = self.sample(k);
         let drop = (k - self.state.index) as usize;
         self.buffer.drain(..drop);
-        self.state = TurbulenceState { index: k, filter };
+        self.state = TurbulenceState {
+            index: k,
+            filter,
+            ..self.state
+        };
     }
 
     /// The committed point (what a saved state holds).
@@ -159,10 +163,10 @@ impl Turbulence {
         self.state
     }
 
-    /// Continues from a committed point `s` (a restored state); an error when its filter state
-    /// is not finite.
+    /// Continues from a committed point `s` (a restored state); an error when its origin or
+    /// filter state is not finite.
     pub fn set_state(&mut self, s: TurbulenceState) -> Result<(), String> {
-        if !s.filter.iter().all(|v| v.is_finite()) || s.index >= 1 << 53 {
+        if !s.filter.iter().all(|v| v.is_finite()) || !s.t0_s.is_finite() || s.index >= 1 << 53 {
             return Err("saved turbulence state is not valid".into());
         }
         self.state = s;

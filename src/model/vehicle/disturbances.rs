@@ -17,8 +17,48 @@ pub const TURBULENCE_SAMPLE_S: f64 = 0.005;
 /// The disturbances of one simulation.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Disturbances {
+    spec: TurbulenceSpec,
     turbulence: Option<Turbulence>,
     gust: Option<DiscreteGust>,
+}
+
+/// What of the turbulence is fixed at initialization (the scale lengths and the airspeed of
+/// the frozen turbulence, at the initial flight condition), and the tunable intensity and seed
+/// in force.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct TurbulenceSpec {
+    /// sigma_u as set (m/s); negative: the rule's ratio times sigma_w.
+    sigma_u_set: f64,
+    intensity_ratio: f64,
+    l_u_m: f64,
+    l_w_m: f64,
+    v_m_s: f64,
+    /// sigma_w (m/s; 0 is off) and the seed in force.
+    sigma_w: f64,
+    seed: i32,
+}
+
+impl TurbulenceSpec {
+    /// The turbulence of this spec with sample 0 at `t0_s` (None when off).
+    fn turbulence(&self, t0_s: f64) -> Option<Turbulence> {
+        (self.sigma_w > 0.0).then(|| {
+            let sigma_u = if self.sigma_u_set < 0.0 {
+                self.intensity_ratio * self.sigma_w
+            } else {
+                self.sigma_u_set
+            };
+            let shaping = DrydenShaping::new(
+                sigma_u,
+                self.sigma_w,
+                self.l_u_m,
+                self.l_w_m,
+                self.v_m_s,
+                TURBULENCE_SAMPLE_S,
+            );
+            // the Integer parameter's 32 bits, as the seed
+            Turbulence::new(shaping, u64::from(self.seed as u32), t0_s)
+        })
+    }
 }
 
 /// The disturbance velocities at one time (m/s).
@@ -40,17 +80,32 @@ fn finite(v: f64, what: &str) -> ModelResult<f64> {
     }
 }
 
+/// `turbulence_intensity` checked: finite, not negative, and below the airspeed `v_m_s` of
+/// the frozen turbulence (m/s): Taylor's hypothesis, which turns the handbook's spatial spectra
+/// into the filters' temporal ones, needs turbulence far slower than the flight.
+fn intensity(sigma_w: f64, v_m_s: f64) -> ModelResult<f64> {
+    let sigma_w = finite(sigma_w, "turbulence_intensity")?;
+    if sigma_w < 0.0 {
+        return Err(ModelError::InvalidInput(format!(
+            "turbulence_intensity must not be negative (0 is off), not {sigma_w}"
+        )));
+    }
+    if sigma_w >= v_m_s {
+        return Err(ModelError::InvalidInput(format!(
+            "turbulence_intensity must be below the airspeed of the frozen turbulence, \
+             {v_m_s:.1} m/s (Taylor's hypothesis, on which the Dryden filters rest, needs \
+             turbulence far slower than the flight), not {sigma_w}"
+        )));
+    }
+    Ok(sigma_w)
+}
+
 impl Disturbances {
     /// The disturbances of scenario `s` for the flight starting at `t0_s` (s) at altitude
     /// `h_m` (m) and airspeed `v_m_s` (m/s): the scale lengths and the longitudinal intensity
     /// by the specification's rule at `h_m` unless set, frozen turbulence at `v_m_s`.
     pub fn from_scenario(s: &Scenario, t0_s: f64, h_m: f64, v_m_s: f64) -> ModelResult<Self> {
-        let sigma_w = finite(s.turbulence_intensity, "turbulence_intensity")?;
-        if sigma_w < 0.0 {
-            return Err(ModelError::InvalidInput(format!(
-                "turbulence_intensity must not be negative (0 is off), not {sigma_w}"
-            )));
-        }
+        let sigma_w = intensity(s.turbulence_intensity, v_m_s)?;
         let sigma_u_set = finite(
             s.turbulence_longitudinal_intensity,
             "turbulence_longitudinal_intensity",
@@ -64,24 +119,16 @@ impl Disturbances {
             "turbulence_scale_length_longitudinal",
         )?;
         let rule = DrydenScales::at_altitude(h_m);
-        let turbulence = (sigma_w > 0.0).then(|| {
-            let sigma_u = if sigma_u_set < 0.0 {
-                rule.intensity_ratio * sigma_w
-            } else {
-                sigma_u_set
-            };
-            let by_rule = |set: f64, rule: f64| if set > 0.0 { set } else { rule };
-            let shaping = DrydenShaping::new(
-                sigma_u,
-                sigma_w,
-                by_rule(l_u_set, rule.longitudinal_m),
-                by_rule(l_w_set, rule.vertical_m),
-                v_m_s,
-                TURBULENCE_SAMPLE_S,
-            );
-            // the Integer parameter's 32 bits, as the seed
-            Turbulence::new(shaping, u64::from(s.turbulence_seed as u32), t0_s)
-        });
+        let by_rule = |set: f64, rule: f64| if set > 0.0 { set } else { rule };
+        let spec = TurbulenceSpec {
+            sigma_u_set,
+            intensity_ratio: rule.intensity_ratio,
+            l_u_m: by_rule(l_u_set, rule.longitudinal_m),
+            l_w_m: by_rule(l_w_set, rule.vertical_m),
+            v_m_s,
+            sigma_w,
+            seed: s.turbulence_seed,
+        };
         let amplitude = finite(s.discrete_gust_amplitude, "discrete_gust_amplitude")?;
         let start = finite(s.discrete_gust_start_time, "discrete_gust_start_time")?;
         let length = s.discrete_gust_length;
@@ -99,7 +146,39 @@ impl Disturbances {
                 "discrete_gust_length must be positive and finite, not {length}"
             )));
         };
-        Ok(Disturbances { turbulence, gust })
+        Ok(Disturbances {
+            spec,
+            turbulence: spec.turbulence(t0_s),
+            gust,
+        })
+    }
+
+    /// Takes the tunable `turbulence_intensity` `sigma_w` (m/s) and `turbulence_seed` at the
+    /// communication point `t_s` (s): when either differs from the one in force, the
+    /// turbulence starts afresh there, as at an initialization at `t_s` (sample 0 at `t_s`,
+    /// drawn from the stationary distribution of the new seed; the scale lengths and the
+    /// frozen turbulence's airspeed stay those of the initial flight condition). Returns
+    /// whether it changed; on an error (a bad intensity) nothing changes.
+    pub fn retune(&mut self, sigma_w: f64, seed: i32, t_s: f64) -> ModelResult<bool> {
+        let sigma_w = intensity(sigma_w, self.spec.v_m_s)?;
+        if sigma_w.to_bits() == self.spec.sigma_w.to_bits() && seed == self.spec.seed {
+            return Ok(false);
+        }
+        self.spec.sigma_w = sigma_w;
+        self.spec.seed = seed;
+        self.turbulence = self.spec.turbulence(t_s);
+        Ok(true)
+    }
+
+    /// These disturbances in calm air (no turbulence; the discrete gust kept): the
+    /// initialization's, whose trim and initial wall are those of the undisturbed flight, not
+    /// of one turbulence sample (and so independent of the tunable turbulence parameters, which
+    /// a restored state's rebuild takes as they were at the save).
+    pub fn without_turbulence(&self) -> Disturbances {
+        Disturbances {
+            turbulence: None,
+            ..self.clone()
+        }
     }
 
     /// Makes [`Disturbances::at`] answer up to `t_s`.

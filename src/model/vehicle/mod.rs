@@ -19,7 +19,7 @@ pub mod trim;
 
 pub use integrator::StepFailure;
 pub use linearize::Linearization;
-pub use simulation::{EventLevel, Simulation};
+pub use simulation::{EventLevel, Simulation, WALL_TOL_K};
 pub use state::{StateFields, Words};
 
 /// The plain records of the FMU interface: `Scenario` (parameters), `Inputs`, `Outputs` (outputs

@@ -169,6 +169,7 @@ macro_rules! rhs {
 }
 
 mod thermal_start;
+pub use thermal_start::WALL_TOL_K;
 
 impl Simulation {
     /// Builds the vehicle from the configuration and the scenario, trims it (when asked) and
@@ -228,6 +229,7 @@ impl Simulation {
         }
         .write(&mut x);
         x[Layout::FUEL] = fuel0;
+        let air = Disturbances::from_scenario(scenario, t_start_s, ic.altitude_m, v0)?;
         let mut sim = Simulation {
             vehicle: Vehicle {
                 plant,
@@ -273,7 +275,7 @@ impl Simulation {
             ws: Workspace::default(),
             outputs: Outputs::default(),
             events: Vec::new(),
-            air: Disturbances::from_scenario(scenario, t_start_s, ic.altitude_m, v0)?,
+            air: air.without_turbulence(),
             actuation,
             trim_solution: None,
         };
@@ -285,6 +287,7 @@ impl Simulation {
             sim.trim()?;
         }
         sim.start_thermal_state(t_wall0)?;
+        sim.air = air;
         // L will first be computed for the modes in force now
         sim.state.fast.etd.omega_ref = sim.slow.modes().omegas_rad_s().to_vec();
         sim.vehicle.opts.dynamic_propulsion = options.dynamic_propulsion;
@@ -419,18 +422,32 @@ impl Simulation {
         std::mem::take(&mut self.events)
     }
 
-    /// Takes new values of the tunable parameters (the autopilot gains).
-    pub fn set_tunable(&mut self, s: &Scenario) {
+    /// Takes new values of the tunable parameters (the autopilot gains; the turbulence's
+    /// intensity and seed, a change of which starts the turbulence afresh at the present time,
+    /// [`Disturbances::retune`]); on an error (a bad value) nothing changes.
+    pub fn set_tunable(&mut self, s: &Scenario) -> ModelResult<()> {
         let t = s.tunables();
+        if t == self.scenario.tunables() {
+            return Ok(()); // the values in force: nothing to redo
+        }
+        let t_s = self.state.fast.t_s;
+        let retuned = self
+            .air
+            .retune(t.turbulence_intensity, t.turbulence_seed, t_s)?;
+        if retuned {
+            self.air.prepare(t_s);
+            self.state.turbulence = self.air.state();
+        }
         let gains = gains_of(&t);
-        if gains != self.law.gains {
-            // f jumps with the control law: the multistep history ends here
+        if gains != self.law.gains || retuned {
+            // f jumps with the control law or the air: the multistep history ends here
             self.state.fast.etd.restart();
             self.ws.held_valid = false;
         }
         self.law.gains = gains;
         self.scenario.set_tunables(&t);
         self.ws.first_inputs = None; // the gains change the control law
+        Ok(())
     }
 
     /// Advances from `t_start_s` by `h_s`: sub-steps no longer than the integrator step, broken

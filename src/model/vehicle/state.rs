@@ -8,7 +8,7 @@ use crate::model::disturbance::TurbulenceState;
 
 /// Version of the field list below; the FMU state format carries it. Bump it whenever
 /// [`DynamicState::fields`] changes.
-pub const STATE_FIELDS_VERSION: u64 = 12;
+pub const STATE_FIELDS_VERSION: u64 = 13;
 
 /// Everything that evolves in time; the rest of the simulation is fixed once it is built or
 /// derived from this (the eigen-solution is re-solved from `models` on restore).
@@ -22,7 +22,7 @@ pub struct DynamicState {
     /// with other inputs ends the exponential integrator's history (f jumps with them),
     /// whether or not the importer read outputs in between.
     pub step_inputs: Vec<f64>,
-    /// The turbulence's committed sample and filter state (zeros when it is off).
+    /// The turbulence's grid origin, committed sample and filter state (zeros when it is off).
     pub turbulence: TurbulenceState,
 }
 
@@ -92,6 +92,7 @@ impl DynamicState {
         io.f64s(&mut m.start_surface_k)?;
         io.f64s(&mut m.start_structure_k)?;
         let tb = &mut self.turbulence;
+        io.f64(&mut tb.t0_s)?;
         io.u64(&mut tb.index)?;
         for v in &mut tb.filter {
             io.f64(v)?;
