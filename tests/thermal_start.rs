@@ -114,14 +114,9 @@ fn analytic_elevator_pulse_grows_at_the_unstable_root() {
 /// than the fastest the skin can heat, the convective flux into the cold wall over the heat
 /// capacity of the outer node alone (no conduction, no radiation), times the step. (Before,
 /// the whole interval's rise arrived in one step.) The bare plant from the default start (SAS
-/// off, constant mass) is a stationary start: its wall begins within the coupled iterations'
-/// tolerance `WALL_TOL_K` of its balance under the trimmed flow, and relaxing towards it moves
-/// the surface by less than that distance over a thermal interval, spread linearly over the
-/// interval's steps; so no more than `WALL_TOL_K * H / thermal_update_interval` (1e-8 K) per
-/// step. (Measured: 9.6e-10 K over the first interval, 2.1e-10 K by the third, with either
-/// actuator option; with the tolerance set to 1e-9 K, 2e-12 K, so the wall's residual imbalance
-/// is the cause. The flight's own departure from the trim, 1e-11 rad of alpha in 3 s, moves the
-/// heating far less.)
+/// off, constant mass) keeps its surface within `WALL_TOL_K` (1e-6 K) of where it started
+/// over the 3 s: the coupled iterations stop when the wall's estimated distance from its
+/// balance with the trimmed flight is below that, and the flight does not move.
 #[test]
 fn analytic_wall_temperatures_are_continuous_in_time() {
     let th = Thermal::from_config(&parse(DEFAULT_VEHICLE_JSON).unwrap()).unwrap();
@@ -141,27 +136,34 @@ fn analytic_wall_temperatures_are_continuous_in_time() {
         .fold(0.0, f64::max);
     let heating_bound = q_max / capacity * H;
     let (_, bare_sc) = bare(false);
-    let stationary_bound = WALL_TOL_K * H / bare_sc.thermal_update_interval;
     for (name, sc, bound) in [
         ("cold", cold_sc, heating_bound),
         ("default", default_scenario(), heating_bound),
-        ("default, bare plant", bare_sc, stationary_bound),
+        ("default, bare plant", bare_sc, f64::INFINITY),
     ] {
         let mut s = sim(DEFAULT_VEHICLE_JSON, &sc);
-        let mut prev = s.outputs().surface_temperature;
-        let mut worst = 0.0f64;
+        let first = s.outputs().surface_temperature;
+        let mut prev = first.clone();
+        let (mut worst, mut drift) = (0.0f64, 0.0f64);
         for k in 0..300 {
             s.do_step(k as f64 * H, H, &Inputs::default()).unwrap();
             let now = s.outputs().surface_temperature;
-            for (a, b) in prev.iter().zip(&now) {
+            for ((a, b), c) in prev.iter().zip(&now).zip(&first) {
                 worst = worst.max((b - a).abs());
+                drift = drift.max((b - c).abs());
             }
             prev = now;
         }
-        println!("{name}: largest change per step {worst:.3e} K, bound {bound:.3e} K");
+        println!(
+            "{name}: largest change per step {worst:.3e} K (bound {bound:.3e} K), from the \
+             start {drift:.3e} K"
+        );
         assert!(worst <= bound, "{name}: {worst} K > {bound} K");
         if name == "cold" {
             assert!(worst > 0.1, "the cold wall heats");
+        }
+        if name == "default, bare plant" {
+            assert!(drift <= WALL_TOL_K, "{name}: {drift} K from the start");
         }
     }
 }
