@@ -143,7 +143,7 @@ fn analytic_wall_temperatures_are_continuous_in_time() {
     ] {
         let mut s = sim(DEFAULT_VEHICLE_JSON, &sc);
         let first = s.outputs().surface_temperature;
-        let mut prev = first.clone();
+        let mut prev = first;
         let (mut worst, mut drift) = (0.0f64, 0.0f64);
         for k in 0..300 {
             s.do_step(k as f64 * H, H, &Inputs::default()).unwrap();
