@@ -47,5 +47,7 @@ fn cli_summary_by_default_and_json_on_request() {
     assert_eq!(lines.len(), 1, "one record per soak time");
     let rec: serde_json::Value = serde_json::from_str(lines[0]).unwrap();
     assert_eq!(rec["condition"]["mach"], 8.0);
-    assert_eq!(rec["states"].as_array().unwrap().len(), 11);
+    // 5 rigid-body, 3 modal and 3 modal-rate states, and the default actuators' 3 (the
+    // elevator's deflection and rate, the equivalence ratio behind the fuel valve)
+    assert_eq!(rec["states"].as_array().unwrap().len(), 14);
 }
