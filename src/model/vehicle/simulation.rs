@@ -13,7 +13,7 @@
 //! | slow submodels and their coupling | [`super::coupling`] |
 //! | outputs | [`super::outputs`] |
 //! | the dynamic state and its saved fields | [`super::state`] |
-//! | linear models | [`super::linearize`] |
+//! | linear models | [`super::linearize`], `linear_models` |
 //! | the right-hand side of (t, x) | `rhs` |
 //! | dx/dt kept for the next step, keyed | `kept_derivative` |
 //! | outputs at a communication point, warnings | `reporting` |
@@ -27,7 +27,6 @@ use super::coupling::SlowModels;
 use super::disturbances::Disturbances;
 use super::integrator::{FastState, IntegratorWork, StepFailure, EVENT_TIME_REL_TOL};
 use super::layout::Layout;
-use super::linearize::{self, Linearization};
 use super::options::Options;
 use super::plant::{Plant, PlantOptions, Scratch, Vehicle};
 use super::records::{Inputs, Outputs, Scenario};
@@ -105,6 +104,7 @@ pub struct Simulation {
 }
 
 mod kept_derivative;
+mod linear_models;
 #[macro_use]
 mod rhs;
 mod reporting;
@@ -173,6 +173,7 @@ impl Simulation {
         }
         .write(&mut x);
         x[Layout::FUEL] = fuel0;
+        let air = Disturbances::from_scenario(scenario, t_start_s, ic.altitude_m, v0)?;
         let mut sim = Simulation {
             vehicle: Vehicle {
                 plant,
@@ -218,7 +219,7 @@ impl Simulation {
             ws: Workspace::default(),
             outputs: Outputs::default(),
             events: Vec::new(),
-            air: Disturbances::from_scenario(scenario, t_start_s, ic.altitude_m, v0)?,
+            air: air.without_turbulence(),
             actuation,
             trim_solution: None,
         };
@@ -230,6 +231,7 @@ impl Simulation {
             sim.trim()?;
         }
         sim.start_thermal_state(t_wall0)?;
+        sim.air = air;
         // L will first be computed for the modes in force now
         sim.state.fast.etd.omega_ref = sim.slow.modes().omegas_rad_s().to_vec();
         sim.vehicle.opts.dynamic_propulsion = options.dynamic_propulsion;
@@ -364,18 +366,32 @@ impl Simulation {
         std::mem::take(&mut self.events)
     }
 
-    /// Takes new values of the tunable parameters (the autopilot gains).
-    pub fn set_tunable(&mut self, s: &Scenario) {
+    /// Takes new values of the tunable parameters (the autopilot gains; the turbulence's
+    /// intensity and seed, a change of which starts the turbulence afresh at the present time,
+    /// [`Disturbances::retune`]); on an error (a bad value) nothing changes.
+    pub fn set_tunable(&mut self, s: &Scenario) -> ModelResult<()> {
         let t = s.tunables();
+        if t == self.scenario.tunables() {
+            return Ok(()); // the values in force: nothing to redo
+        }
+        let t_s = self.state.fast.t_s;
+        let retuned = self
+            .air
+            .retune(t.turbulence_intensity, t.turbulence_seed, t_s)?;
+        if retuned {
+            self.air.prepare(t_s);
+            self.state.turbulence = self.air.state();
+        }
         let gains = gains_of(&t);
-        if gains != self.law.gains {
-            // f jumps with the control law: the multistep history ends here
+        if gains != self.law.gains || retuned {
+            // f jumps with the control law or the air: the multistep history ends here
             self.state.fast.etd.restart();
             self.ws.held.forget();
         }
         self.law.gains = gains;
         self.scenario.set_tunables(&t);
         self.ws.first.forget(); // the first stage starts the next step afresh
+        Ok(())
     }
 
     /// Advances from `t_start_s` by `h_s`: sub-steps no longer than the integrator step, broken
@@ -531,28 +547,6 @@ impl Simulation {
             inputs,
             law: self.law,
         }
-    }
-
-    /// Linearizes the open-loop plant about the current state and the reference controls,
-    /// with one n_z output at the scenario's accelerometer station (see
-    /// [`linearize::linearize`]).
-    pub fn linearize(&self) -> ModelResult<Linearization> {
-        self.linearize_with_stations(&[self.options.accelerometer_station_m])
-    }
-
-    /// [`Simulation::linearize`] with n_z outputs at the body stations `stations_m` (m aft of
-    /// the nose).
-    pub fn linearize_with_stations(&self, stations_m: &[f64]) -> ModelResult<Linearization> {
-        let x = &self.state.fast.x;
-        linearize::linearize(
-            &self.vehicle,
-            &self.law,
-            self.actuation.as_ref(),
-            &self.slow,
-            self.state.fast.t_s,
-            x,
-            stations_m,
-        )
     }
 
     /// Solves the trim again at the current airspeed, altitude, flight-path angle, fuel and
