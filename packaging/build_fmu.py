@@ -43,7 +43,7 @@ class Platform:
         self.shipped = shipped  # file name inside binaries/<name>/
         self.prefix = binutils_prefix
 
-    def tool(self, name):
+    def tool(self, name) -> str:
         return f"{self.prefix}{name}"
 
     def missing_tools(self):
@@ -60,7 +60,7 @@ class Platform:
                     missing.append(f"the Rust target {self.target}")
         return missing
 
-    def build(self):
+    def build(self) -> None:
         cmd = ["cargo", "build", "--release", "--lib"]
         if self.package is not None:
             cmd += ["-p", self.package]
@@ -84,8 +84,7 @@ class Platform:
 
 def documentation_files() -> dict:
     """The built manual, zip entry -> bytes, under documentation/."""
-    sys.path.insert(0, str(ROOT / "scripts"))
-    import docs_build  # noqa: E402  (scripts/docs_build.py)
+    import docs_build  # scripts/docs_build.py, installed by scripts/setup_venv.sh
 
     with tempfile.TemporaryDirectory() as tmp:
         html = docs_build.build(pathlib.Path(tmp) / "html")
@@ -134,8 +133,7 @@ REFERENCE_STEP_S = 0.01
 def reference_files() -> dict:
     """Simulates the default experiment (the default scenario's input) and returns the
     cross-check files."""
-    sys.path.insert(0, str(ROOT / "scripts"))
-    import scenario  # noqa: E402  (scripts/scenario.py: the default scenario)
+    import scenario  # scripts/scenario.py (the default scenario), installed by scripts/setup_venv.sh
 
     result, inputs, opts = scenario.simulate(FMU, step=REFERENCE_STEP_S)
     files = {

@@ -13,19 +13,17 @@ import argparse
 import os
 import pathlib
 import statistics
-import sys
 import time
 
+from sweep import studies
+from sweep.engine import close, connect
+from sweep.fmu import FmuRef
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
 os.environ.setdefault("SWEEP_NO_BAR", "1")
 
-from sweep import studies  # noqa: E402
-from sweep.engine import close, connect  # noqa: E402
-from sweep.fmu import FmuRef  # noqa: E402
 
-
-def main():
+def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--fmu", default=str(ROOT / "dist" / "HypersonicVehicle.fmu"))
     ap.add_argument("--runs", type=int, default=16, help="Monte Carlo runs per repetition")

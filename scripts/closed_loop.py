@@ -70,7 +70,7 @@ class Slave:
     def step(self, t, h):
         self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
 
-    def set(self, values: dict):
+    def set(self, values: dict) -> None:
         reals = {k: v for k, v in values.items() if not isinstance(v, bool)}
         bools = {k: v for k, v in values.items() if isinstance(v, bool)}
         set_real = self.fmu.setFloat64 if self.fmi3 else self.fmu.setReal
@@ -83,7 +83,7 @@ class Slave:
         get_real = self.fmu.getFloat64 if self.fmi3 else self.fmu.getReal
         return dict(zip(names, get_real([self.vr[n] for n in names])))
 
-    def free(self):
+    def free(self) -> None:
         self.fmu.terminate()
         self.fmu.freeInstance()
         shutil.rmtree(self.dir, ignore_errors=True)
@@ -238,7 +238,7 @@ MASTERS = {
 }
 
 
-def main():
+def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--seconds", type=float, default=60.0)
     ap.add_argument("--step", type=float, default=0.01)
@@ -312,7 +312,7 @@ def summary(args, runs, half, pairs) -> str:
     return "\n".join(lines) + "\n"
 
 
-def plot(runs, path):
+def plot(runs, path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")

@@ -1,10 +1,10 @@
 //! The scenario's options as the model uses them: typed, SI-named, validated once when the
 //! simulation is built (the FMU's integer codes are converted here and nowhere else).
 
-use super::Scenario;
+use super::records::Scenario;
 use crate::model::aero::PistonTheory;
-use crate::model::dynamics::RungeKutta;
 use crate::model::error::{ModelError, ModelResult};
+use crate::numerics::runge_kutta::RungeKutta;
 
 /// Most integrator sub-steps one communication step may take: 1e7 (28 simulated hours at the
 /// default 0.01 s step, about an hour of computing). The FMU layer quotes it in its message.

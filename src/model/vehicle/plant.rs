@@ -14,19 +14,18 @@
 //! The slow submodels (TPS conduction and the eigen-solution) are not stepped here: the plant
 //! sees their latest results through [`SlowState`].
 
-use crate::model::aero::{
-    Aero, AeroInputs, AeroOutputs, ForebodyMarch, PistonTheory, WallTemperature,
-};
+use crate::model::aero::{Aero, AeroInputs, AeroOutputs, ForebodyMarch, PistonTheory};
 use crate::model::atmosphere::{us76, Atmosphere};
-use crate::model::dynamics::{rigid_derivatives, rigid_index, Loads, RigidState, RIGID_STATES};
+use crate::model::dynamics::{rigid_derivatives, Loads, RigidState};
 use crate::model::error::{ModelError, ModelResult};
 use crate::model::flow::FlowState;
-use crate::model::numeric::same_bits;
-use crate::model::propulsion::{Engine, EngineGeometry, EngineInputs, EngineOutputs, DUCT_STATES};
-use crate::model::structure::{
-    MassProperties, ModalDeformation, Modes, Structure, TemperatureProfile,
-};
+use crate::model::propulsion::{Engine, EngineGeometry, EngineInputs, EngineOutputs};
+use crate::model::structure::{MassProperties, ModalDeformation, Modes, Structure};
 use crate::model::thermal::Thermal;
+use crate::numerics::same_bits;
+
+pub use super::layout::{Controls, Layout};
+pub use super::slow_state::SlowState;
 
 /// The immutable models of the vehicle, built once from the configuration.
 #[derive(Debug, Clone)]
@@ -57,267 +56,6 @@ pub struct Vehicle {
     pub plant: Plant,
     pub opts: PlantOptions,
     pub layout: Layout,
-}
-
-/// Controls as applied to the surfaces and the engine.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Controls {
-    pub elevator_rad: f64,
-    pub canard_rad: f64,
-    pub equivalence_ratio: f64,
-    pub diffuser_area_ratio: f64,
-    /// Vertical velocity of the air mass, positive up (m/s).
-    pub gust_up_m_s: f64,
-    /// Velocity of the air mass along the flight direction, positive forward (m/s): the
-    /// airspeed the aerodynamics and the engine see is `V - gust_forward_m_s`.
-    pub gust_forward_m_s: f64,
-}
-
-/// Layout of the state vector: rigid body, fuel, modal coordinates and rates, the autopilot's
-/// airspeed-error integral, (actuator dynamics only) the actuator states, and (dynamic
-/// propulsion only) the duct-volume states.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Layout {
-    pub modes: usize,
-    pub duct: bool,
-    pub actuators: bool,
-}
-
-impl Layout {
-    /// The rigid-body entries ([`crate::model::dynamics::rigid_index`]).
-    pub const V: usize = rigid_index::V;
-    pub const GAMMA: usize = rigid_index::GAMMA;
-    pub const H: usize = rigid_index::H;
-    pub const ALPHA: usize = rigid_index::ALPHA;
-    pub const Q: usize = rigid_index::Q;
-    pub const RANGE: usize = rigid_index::RANGE;
-    /// Fuel on board (kg/m).
-    pub const FUEL: usize = RIGID_STATES;
-    pub fn eta(&self) -> std::ops::Range<usize> {
-        Self::FUEL + 1..Self::FUEL + 1 + self.modes
-    }
-    pub fn eta_dot(&self) -> std::ops::Range<usize> {
-        let s = Self::FUEL + 1 + self.modes;
-        s..s + self.modes
-    }
-    pub fn v_integral(&self) -> usize {
-        Self::FUEL + 1 + 2 * self.modes
-    }
-    pub fn h_integral(&self) -> usize {
-        self.v_integral() + 1
-    }
-    /// The actuator states ([`super::actuation::STATES`]: elevator deflection and rate, canard
-    /// deflection and rate, equivalence ratio).
-    pub fn actuator(&self) -> Option<std::ops::Range<usize>> {
-        let s = self.h_integral() + 1;
-        self.actuators.then_some(s..s + super::actuation::STATES)
-    }
-    fn actuator_len(&self) -> usize {
-        if self.actuators {
-            super::actuation::STATES
-        } else {
-            0
-        }
-    }
-    pub fn duct(&self) -> Option<std::ops::Range<usize>> {
-        let s = self.h_integral() + 1 + self.actuator_len();
-        self.duct.then_some(s..s + DUCT_STATES)
-    }
-    #[allow(clippy::len_without_is_empty)] // never empty: the rigid states are always there
-    pub fn len(&self) -> usize {
-        self.h_integral() + 1 + self.actuator_len() + if self.duct { DUCT_STATES } else { 0 }
-    }
-}
-
-/// The results of the slow submodels that the fast derivative evaluation reads. Every change
-/// goes through a method that gives the contents a new [`SlowState::epoch`], so that what a
-/// work space kept from an evaluation is known to still hold.
-#[derive(Debug, Clone)]
-pub struct SlowState {
-    /// Latest eigen-solution.
-    modes: Modes,
-    /// Wall temperature for skin friction, by surface and station.
-    wall: StationWall,
-    /// Scratch of the mode re-solutions (not part of the results).
-    resolve: super::coupling::ResolveWork,
-    epoch: u64,
-}
-
-/// A number no contents of any [`SlowState`] in this process had before.
-fn new_epoch() -> u64 {
-    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
-    NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
-}
-
-impl SlowState {
-    /// No modes yet, and the wall `wall`.
-    pub fn new(wall: StationWall) -> SlowState {
-        SlowState {
-            modes: Modes::default(),
-            wall,
-            resolve: Default::default(),
-            epoch: new_epoch(),
-        }
-    }
-
-    pub fn modes(&self) -> &Modes {
-        &self.modes
-    }
-
-    pub fn wall(&self) -> &StationWall {
-        &self.wall
-    }
-
-    /// Identity of the contents: equal epochs, equal contents (a clone keeps it; any change
-    /// takes a new one).
-    pub fn epoch(&self) -> u64 {
-        self.epoch
-    }
-
-    pub fn set_modes(&mut self, modes: Modes) {
-        self.modes = modes;
-        self.epoch = new_epoch();
-    }
-
-    pub fn set_wall(&mut self, wall: StationWall) {
-        self.wall = wall;
-        self.epoch = new_epoch();
-    }
-
-    /// The wall, to change in place.
-    pub fn wall_mut(&mut self) -> &mut StationWall {
-        self.epoch = new_epoch();
-        &mut self.wall
-    }
-
-    /// The modes, to re-solve in place, and the re-solution's scratch.
-    pub fn modes_mut(&mut self) -> (&mut Modes, &mut super::coupling::ResolveWork) {
-        self.epoch = new_epoch();
-        (&mut self.modes, &mut self.resolve)
-    }
-}
-
-/// Wall temperatures along each surface from its thermal stations (piecewise linear, constant
-/// beyond the end stations: the structure's `TemperatureProfile`), and the default where a
-/// surface has no station.
-#[derive(Debug, Clone, PartialEq)]
-pub struct WallField {
-    pub upper: Option<TemperatureProfile>,
-    pub lower: Option<TemperatureProfile>,
-    pub default_k: f64,
-    /// (mid-station m, upper K, lower K) of each fuselage panel, from the profiles
-    /// ([`WallField::tabulate`]; empty: not tabulated).
-    pub panels: Vec<(f64, f64, f64)>,
-}
-
-impl WallField {
-    /// Fills the panel table at the mid-stations `stations_m` from the profiles (after they
-    /// changed; no allocation once it has grown).
-    pub fn tabulate(&mut self, stations_m: impl Iterator<Item = f64>) {
-        let mut t = std::mem::take(&mut self.panels);
-        t.clear();
-        t.extend(stations_m.map(|s| (s, self.t_wall_k(true, s), self.t_wall_k(false, s))));
-        self.panels = t;
-    }
-}
-
-impl WallTemperature for WallField {
-    fn t_wall_k(&self, upper: bool, s_m: f64) -> f64 {
-        let profile = if upper { &self.upper } else { &self.lower };
-        profile.as_ref().map_or(self.default_k, |p| p.at(s_m))
-    }
-
-    fn t_wall_panel_k(&self, upper: bool, panel: usize, s_m: f64) -> f64 {
-        match self.panels.get(panel) {
-            Some(&(s, t_upper, t_lower)) if s == s_m => {
-                if upper {
-                    t_upper
-                } else {
-                    t_lower
-                }
-            }
-            _ => self.t_wall_k(upper, s_m),
-        }
-    }
-}
-
-/// The wall the aerodynamics sees over one thermal interval: it moves linearly in time from the
-/// field at the interval's start (`start`, at `t_start_s`) to the field the conduction has
-/// computed for its end (`end`, at `t_start_s + span_s`), so that the wall temperatures, and
-/// the skin friction and heating that depend on them, are continuous in time across the
-/// thermal updates.
-#[derive(Debug, Clone, PartialEq)]
-pub struct StationWall {
-    pub start: WallField,
-    pub end: WallField,
-    /// Start (s) and length (s) of the interval; a length that is not positive and finite
-    /// holds the start field.
-    pub t_start_s: f64,
-    pub span_s: f64,
-}
-
-impl StationWall {
-    /// The same field `field` over the whole interval.
-    pub fn steady(field: WallField) -> StationWall {
-        StationWall {
-            start: field.clone(),
-            end: field,
-            t_start_s: 0.0,
-            span_s: 0.0,
-        }
-    }
-
-    /// The wall at the time `t_s` (s).
-    pub fn at(&self, t_s: f64) -> WallAt<'_> {
-        WallAt {
-            wall: self,
-            frac: interval_fraction(t_s, self.t_start_s, self.span_s),
-        }
-    }
-}
-
-/// Where `t_s` lies in the interval from `t_start_s` of length `span_s`: 0 at its start, 1 at
-/// its end, clamped to [0, 1]; 0 for an interval whose length is not positive and finite.
-pub fn interval_fraction(t_s: f64, t_start_s: f64, span_s: f64) -> f64 {
-    if span_s > 0.0 && span_s.is_finite() {
-        ((t_s - t_start_s) / span_s).clamp(0.0, 1.0)
-    } else {
-        0.0
-    }
-}
-
-/// `a` moved by the fraction `frac` towards `b`: `a` itself (bit for bit) when `b == a` or
-/// `frac == 0`.
-#[inline]
-pub fn blend(a: f64, b: f64, frac: f64) -> f64 {
-    a + frac * (b - a)
-}
-
-/// A [`StationWall`] at one time.
-#[derive(Debug, Clone, Copy)]
-pub struct WallAt<'a> {
-    wall: &'a StationWall,
-    frac: f64,
-}
-
-impl WallTemperature for WallAt<'_> {
-    fn t_wall_k(&self, upper: bool, s_m: f64) -> f64 {
-        let w = self.wall;
-        blend(
-            w.start.t_wall_k(upper, s_m),
-            w.end.t_wall_k(upper, s_m),
-            self.frac,
-        )
-    }
-
-    fn t_wall_panel_k(&self, upper: bool, panel: usize, s_m: f64) -> f64 {
-        let w = self.wall;
-        blend(
-            w.start.t_wall_panel_k(upper, panel, s_m),
-            w.end.t_wall_panel_k(upper, panel, s_m),
-            self.frac,
-        )
-    }
 }
 
 /// Reusable buffers of one derivative evaluation (no allocation per call once sized).
@@ -396,7 +134,7 @@ pub struct Detail {
 /// fixed to the structure there reads it: the specific force of the cg, the pitch acceleration
 /// times the distance ahead of the cg, and the elastic acceleration.
 pub fn accelerometer_nz(detail: &Detail, modes: &Modes, eta_ddot: &[f64], s_m: f64) -> f64 {
-    let up_specific_force = -detail.loads.z_n / detail.loads.mass_kg;
+    let up_specific_force = -detail.loads.z_n_per_m / detail.loads.mass_kg_per_m;
     let ahead_of_cg = detail.mass.cg_station_m - s_m;
     let pitch = detail.rigid_dot.q_rad_s * ahead_of_cg;
     let elastic_down = modes.elastic_acceleration(s_m, eta_ddot);
@@ -590,11 +328,11 @@ impl Vehicle {
         });
         let a = &scratch.aero;
         let loads = Loads {
-            x_n: a.x_body_n + engine.fx_n,
-            z_n: a.z_body_n + engine.fz_n,
-            m_nm: a.moment_nm + engine.moment_nm,
-            mass_kg: f.mass.mass_kg_per_m,
-            iyy_kg_m2: f.mass.iyy_kg_m2_per_m,
+            x_n_per_m: a.x_body_n_per_m + engine.fx_n_per_m,
+            z_n_per_m: a.z_body_n_per_m + engine.fz_n_per_m,
+            m_nm_per_m: a.moment_nm_per_m + engine.moment_nm_per_m,
+            mass_kg_per_m: f.mass.mass_kg_per_m,
+            iyy_kg_m2_per_m: f.mass.iyy_kg_m2_per_m,
         };
         let rigid_dot = rigid_derivatives(&f.rigid, &loads);
         rigid_dot.write(dx);

@@ -9,35 +9,35 @@
 //! | the derivative of the coupled vehicle | [`super::plant`] |
 //! | controls: trim + autopilot + inputs, saturations | [`super::control`] |
 //! | the trim problem | [`super::trim`] |
-//! | integrators | [`super::integrator`] |
+//! | the integrator the scenario chose | [`super::integrator`] (over [`crate::numerics`]) |
 //! | slow submodels and their coupling | [`super::coupling`] |
 //! | outputs | [`super::outputs`] |
 //! | the dynamic state and its saved fields | [`super::state`] |
-//! | linear models | [`super::linearize`] |
-//!
-//! Over 500 lines: the executive also holds the two entry points that must see all of its parts at
-//! once, save/restore and the feedthrough evaluation of outputs at new inputs.
+//! | linear models | [`super::linearize`], `linear_models` |
+//! | the right-hand side of (t, x) | `rhs` |
+//! | dx/dt kept for the next step, keyed | `kept_derivative` |
+//! | outputs at a communication point, warnings | `reporting` |
+//! | save and restore | `save_restore` |
+//! | the thermal state at the start | `thermal_start` |
 
 use super::actuation::Actuation;
 use super::autopilot::Reference;
-use super::control::{
-    gains_of, Applied, ControlLaw, SATURATION_MESSAGES, SAT_CHOKE, SAT_DIFFUSER, SAT_FUEL,
-};
+use super::control::{gains_of, ControlLaw};
 use super::coupling::SlowModels;
 use super::disturbances::Disturbances;
 use super::integrator::{FastState, IntegratorWork, StepFailure, EVENT_TIME_REL_TOL};
-use super::linearize::{self, Linearization};
+use super::layout::Layout;
 use super::options::Options;
-use super::outputs::OutputSources;
-use super::plant::{Detail, Layout, Plant, PlantOptions, Scratch, SlowState, Vehicle};
-use super::state::{DynamicState, StateFields};
+use super::plant::{Plant, PlantOptions, Scratch, Vehicle};
+use super::records::{Inputs, Outputs, Scenario};
+use super::slow_state::SlowState;
+use super::state::DynamicState;
 use super::trim::{self, TrimLimits};
-use super::{Inputs, Outputs, Scenario};
 use crate::model::aero::body_velocity;
 use crate::model::constants::K_PER_DEG_R;
-use crate::model::dynamics::{RigidState, RIGID_STATES};
+use crate::model::dynamics::RigidState;
 use crate::model::error::{ModelError, ModelResult};
-use crate::model::numeric::same_bits;
+use crate::numerics::same_bits;
 use serde::Deserialize;
 
 /// Severity of a message the simulation wants the FMU to log.
@@ -71,63 +71,14 @@ struct Workspace {
     scratch: Scratch,
     dx: Vec<f64>,
     integrator: IntegratorWork,
-    /// dx/dt at the current state as the last output update computed it, and the inputs it was
-    /// computed with (None when stale): the first stage of the next Runge-Kutta step when the
-    /// inputs have not changed (it saves one of the five evaluations of a short doStep).
-    first_dx: Vec<f64>,
-    first_inputs: Option<Inputs>,
+    /// dx/dt at the current state as the last output update computed it, with its key: the
+    /// first stage of the next step when nothing it depends on has changed (it saves one of
+    /// the five evaluations of a short doStep).
+    first: KeptDerivative,
     /// dx/dt at the current state with the inputs of the integrator's history
-    /// (`state.step_inputs`), when `held_valid`: what an input change at the next step shifts
-    /// the history by (see [`super::exponential::EtdState::shift_history`]).
-    held_dx: Vec<f64>,
-    held_valid: bool,
-}
-
-/// The full right-hand side: the control law, the vehicle, the autopilot's integrator rates
-/// and the hold of the flight condition.
-struct Rhs<'a> {
-    vehicle: &'a Vehicle,
-    law: &'a ControlLaw,
-    slow: &'a SlowState,
-    inputs: &'a Inputs,
-    options: &'a Options,
-    air: &'a Disturbances,
-    actuation: Option<&'a Actuation>,
-}
-
-impl Rhs<'_> {
-    fn eval(
-        &self,
-        t_s: f64,
-        x: &[f64],
-        dx: &mut [f64],
-        scratch: &mut Scratch,
-    ) -> ModelResult<(Detail, Applied)> {
-        let mut applied = self.law.apply(x, self.inputs, self.options.autopilot);
-        self.air.apply(t_s, &mut applied.controls)?;
-        let l = &self.vehicle.layout;
-        let actuators = self.actuation.zip(l.actuator()).map(|(a, r)| {
-            let (controls, d, limited) = a.act(&x[r.clone()], &applied.controls);
-            applied.controls = controls;
-            if applied.saturated & SAT_FUEL != 0 {
-                applied.controls.equivalence_ratio = 0.0; // the engine is out
-            }
-            applied.actuator_limited = limited;
-            (r, d)
-        });
-        let detail = self
-            .vehicle
-            .derivatives(self.slow, t_s, x, &applied.controls, dx, scratch)?;
-        if let Some((r, d)) = actuators {
-            dx[r].copy_from_slice(&d);
-        }
-        if self.options.hold_flight_condition {
-            dx[..RIGID_STATES].fill(0.0);
-        }
-        dx[l.v_integral()] = applied.integrator_rates[0];
-        dx[l.h_integral()] = applied.integrator_rates[1];
-        Ok((detail, applied))
-    }
+    /// (`state.step_inputs`): what an input change at the next step shifts the history by (see
+    /// [`crate::numerics::exponential::EtdState::shift_history`]).
+    held: KeptDerivative,
 }
 
 /// The running vehicle simulation.
@@ -152,23 +103,16 @@ pub struct Simulation {
     trim_solution: Option<trim::Trim>,
 }
 
-/// The right-hand side of `sim` with `inputs` (a macro, so that the borrows stay on the fields
-/// and the workspace can be borrowed mutably beside it).
-macro_rules! rhs {
-    ($sim:expr, $inputs:expr) => {
-        Rhs {
-            vehicle: &$sim.vehicle,
-            law: &$sim.law,
-            slow: &$sim.slow,
-            inputs: $inputs,
-            options: &$sim.options,
-            air: &$sim.air,
-            actuation: $sim.actuation.as_ref(),
-        }
-    };
-}
-
+mod kept_derivative;
+mod linear_models;
+#[macro_use]
+mod rhs;
+mod reporting;
+mod save_restore;
 mod thermal_start;
+
+use kept_derivative::{KeptDerivative, Key};
+use rhs::{Derivative, Rhs};
 pub use thermal_start::WALL_TOL_K;
 
 impl Simulation {
@@ -229,6 +173,7 @@ impl Simulation {
         }
         .write(&mut x);
         x[Layout::FUEL] = fuel0;
+        let air = Disturbances::from_scenario(scenario, t_start_s, ic.altitude_m, v0)?;
         let mut sim = Simulation {
             vehicle: Vehicle {
                 plant,
@@ -274,7 +219,7 @@ impl Simulation {
             ws: Workspace::default(),
             outputs: Outputs::default(),
             events: Vec::new(),
-            air: Disturbances::from_scenario(scenario, t_start_s, ic.altitude_m, v0)?,
+            air: air.without_turbulence(),
             actuation,
             trim_solution: None,
         };
@@ -286,6 +231,7 @@ impl Simulation {
             sim.trim()?;
         }
         sim.start_thermal_state(t_wall0)?;
+        sim.air = air;
         // L will first be computed for the modes in force now
         sim.state.fast.etd.omega_ref = sim.slow.modes().omegas_rad_s().to_vec();
         sim.vehicle.opts.dynamic_propulsion = options.dynamic_propulsion;
@@ -381,7 +327,7 @@ impl Simulation {
         Ok(&self.ws.dx)
     }
 
-    /// The state vector (see [`super::plant::Layout`]).
+    /// The state vector (see [`super::layout::Layout`]).
     pub fn state(&self) -> &[f64] {
         &self.state.fast.x
     }
@@ -420,18 +366,32 @@ impl Simulation {
         std::mem::take(&mut self.events)
     }
 
-    /// Takes new values of the tunable parameters (the autopilot gains).
-    pub fn set_tunable(&mut self, s: &Scenario) {
+    /// Takes new values of the tunable parameters (the autopilot gains; the turbulence's
+    /// intensity and seed, a change of which starts the turbulence afresh at the present time,
+    /// [`Disturbances::retune`]); on an error (a bad value) nothing changes.
+    pub fn set_tunable(&mut self, s: &Scenario) -> ModelResult<()> {
         let t = s.tunables();
+        if t == self.scenario.tunables() {
+            return Ok(()); // the values in force: nothing to redo
+        }
+        let t_s = self.state.fast.t_s;
+        let retuned = self
+            .air
+            .retune(t.turbulence_intensity, t.turbulence_seed, t_s)?;
+        if retuned {
+            self.air.prepare(t_s);
+            self.state.turbulence = self.air.state();
+        }
         let gains = gains_of(&t);
-        if gains != self.law.gains {
-            // f jumps with the control law: the multistep history ends here
+        if gains != self.law.gains || retuned {
+            // f jumps with the control law or the air: the multistep history ends here
             self.state.fast.etd.restart();
-            self.ws.held_valid = false;
+            self.ws.held.forget();
         }
         self.law.gains = gains;
         self.scenario.set_tunables(&t);
-        self.ws.first_inputs = None; // the gains change the control law
+        self.ws.first.forget(); // the first stage starts the next step afresh
+        Ok(())
     }
 
     /// Advances from `t_start_s` by `h_s`: sub-steps no longer than the integrator step, broken
@@ -475,8 +435,8 @@ impl Simulation {
                     .map_err(at)?;
                 if self.state.models.modes_time_s != solved_at {
                     fast.etd.modes_resolved(self.slow.modes().omegas_rad_s());
-                    // f changed with the modes: a first stage computed before is stale
-                    self.ws.first_inputs = None;
+                    // f changed with the modes (a new slow epoch): the history ended above
+                    self.ws.first.forget();
                 }
             }
             if seg_end == t_end {
@@ -486,9 +446,11 @@ impl Simulation {
         self.air.commit(t_end);
         self.state.turbulence = self.air.state();
         let r = self.update_outputs(inputs);
-        self.ws.held_valid = r.is_ok();
         if r.is_ok() {
-            self.ws.held_dx.clone_from(&self.ws.first_dx);
+            // the step's inputs are now the history's
+            self.ws.held.copy_from(&self.ws.first);
+        } else {
+            self.ws.held.forget();
         }
         r.map_err(|error| StepFailure {
             t_last_good_s: self.state.fast.t_s,
@@ -499,7 +461,8 @@ impl Simulation {
     /// Integrates the fast state to `t_b` with the inputs held.
     fn integrate(&mut self, t_b: f64, inputs: &Inputs) -> Result<(), StepFailure> {
         let values = inputs.values();
-        let mut cached = self.ws.first_inputs.take() == Some(*inputs);
+        let key = self.key_at(*inputs);
+        let mut cached = self.ws.first.take(&key, &self.state.fast.x);
         if !same_bits(&self.state.step_inputs, &values) {
             // f jumps with the inputs. With f at the present state under the history's inputs
             // at hand, the history moves onto the new inputs (one evaluation, the step's first
@@ -508,15 +471,21 @@ impl Simulation {
             let etd = &mut self.state.fast.etd;
             // the error-controlled steps start again from the shortest step
             etd.drop_to_level_0();
-            if self.ws.held_valid && etd.has_history() {
+            let held = <&[f64; Inputs::COUNT]>::try_from(self.state.step_inputs.as_slice())
+                .ok()
+                .map(|v| Key {
+                    inputs: Inputs::from_values(v),
+                    ..key
+                });
+            let x = &self.state.fast.x;
+            if held.is_some_and(|k| self.ws.held.holds(&k, x)) && etd.has_history() {
                 if !cached {
-                    let x = &self.state.fast.x;
-                    self.ws.first_dx.resize(x.len(), 0.0);
+                    self.ws.first.dx.resize(x.len(), 0.0);
                     rhs!(self, inputs)
                         .eval(
                             self.state.fast.t_s,
                             x,
-                            &mut self.ws.first_dx,
+                            &mut self.ws.first.dx,
                             &mut self.ws.scratch,
                         )
                         .map_err(|error| StepFailure {
@@ -525,7 +494,7 @@ impl Simulation {
                         })?;
                     cached = true;
                 }
-                etd.shift_history(&self.ws.first_dx, &self.ws.held_dx);
+                etd.shift_history(&self.ws.first.dx, &self.ws.held.dx);
             } else {
                 etd.forget_history();
             }
@@ -534,17 +503,20 @@ impl Simulation {
             held.extend_from_slice(&values);
         }
         // the state moves: f under the history's inputs is known again at the end of the step
-        self.ws.held_valid = false;
-        let first = cached.then_some(self.ws.first_dx.as_slice());
+        self.ws.held.forget();
+        let first = cached.then_some(self.ws.first.dx.as_slice());
         let rhs = rhs!(self, inputs);
-        let scratch = &mut self.ws.scratch;
+        let mut f = Derivative {
+            rhs: &rhs,
+            scratch: &mut self.ws.scratch,
+        };
         self.options.integrator.advance(
             self.options.step_s,
             t_b,
             &mut self.state.fast,
             first,
             &mut self.ws.integrator,
-            |t, x, dx| rhs.eval(t, x, dx, scratch).map(|_| ()),
+            &mut f,
         )
     }
 
@@ -560,199 +532,21 @@ impl Simulation {
         self.state.models.thermal_update(plant, &self.ws.scratch)?;
         self.state.models.refresh_wall(plant, self.slow.wall_mut());
         let x = &self.state.fast.x;
-        self.ws.first_dx.resize(x.len(), 0.0);
-        rhs!(self, inputs).eval(t, x, &mut self.ws.first_dx, &mut self.ws.scratch)?;
-        self.ws.first_inputs = Some(*inputs);
+        self.ws.first.dx.resize(x.len(), 0.0);
+        rhs!(self, inputs).eval(t, x, &mut self.ws.first.dx, &mut self.ws.scratch)?;
+        let key = self.key_at(*inputs);
+        self.ws.first.keep(key, &self.state.fast.x);
         Ok(())
     }
 
-    /// Recomputes the outputs at the current state with the given inputs (after a step, and
-    /// when an input changed at a communication point). Warns once per saturation episode and
-    /// keeps this evaluation as the first stage of the next step with the same inputs.
-    pub fn update_outputs(&mut self, inputs: &Inputs) -> ModelResult<()> {
-        let r = self.evaluate_outputs(inputs, None);
-        if let Ok(flags) = r {
-            warn_once(
-                &mut self.state.warned,
-                &mut self.events,
-                flags,
-                self.state.fast.t_s,
-            );
-        }
-        self.ws.first_dx.clone_from(&self.ws.dx);
-        self.ws.first_inputs = r.is_ok().then_some(*inputs);
-        r.map(|_| ())
-    }
-
-    /// The outputs at the current state with `inputs` and the `SAT_*` flags of that
-    /// evaluation, leaving the simulation as it was (state, outputs, warnings, the cached first
-    /// stage): what a directional derivative perturbs.
-    pub fn outputs_with(&mut self, inputs: &Inputs) -> ModelResult<(Outputs, u64)> {
-        let mut o = self.outputs.clone();
-        let flags = self.evaluate_outputs(inputs, Some(&mut o))?;
-        Ok((o, flags))
-    }
-
-    /// One evaluation of the right-hand side at the current state, written as outputs into
-    /// `into` or, without it, into the simulation's own (all but `trim_residual`); returns the
-    /// saturation flags.
-    fn evaluate_outputs(
-        &mut self,
-        inputs: &Inputs,
-        into: Option<&mut Outputs>,
-    ) -> ModelResult<u64> {
-        self.air.prepare(self.state.fast.t_s);
-        let x = &self.state.fast.x;
-        let (detail, applied) = rhs!(self, inputs).eval(
-            self.state.fast.t_s,
-            x,
-            &mut self.ws.dx,
-            &mut self.ws.scratch,
-        )?;
-        let e = &detail.engine;
-        let flags = applied.saturated
-            | if e.choked { SAT_CHOKE } else { 0 }
-            | if e.diffuser_saturated {
-                SAT_DIFFUSER
-            } else {
-                0
-            };
-        let o = match into {
-            Some(o) => o,
-            None => &mut self.outputs,
-        };
-        OutputSources {
-            vehicle: &self.vehicle,
-            slow: &self.slow,
-            models: &self.state.models,
+    /// The key of an evaluation at the present time and slow contents with `inputs`.
+    fn key_at(&self, inputs: Inputs) -> Key {
+        Key {
             t_s: self.state.fast.t_s,
-            x: &self.state.fast.x,
-            dx: &self.ws.dx,
-            detail: &detail,
-            controls: &applied.controls,
-            scratch: &self.ws.scratch,
-            reference: &self.law.reference,
-            accelerometer_station_m: self.options.accelerometer_station_m,
+            slow_epoch: self.slow.epoch(),
+            inputs,
+            law: self.law,
         }
-        .write(o)?;
-        if let Some(r) = self.vehicle.layout.actuator() {
-            let x = &self.state.fast.x[r];
-            o.elevator_rate = x[super::actuation::ELEVATOR_RATE];
-            o.canard_rate = x[super::actuation::CANARD_RATE];
-        }
-        o.actuator_limit_active = applied.actuator_limited;
-        let air = self.air.at(self.state.fast.t_s)?;
-        [
-            o.turbulence_vertical_velocity,
-            o.turbulence_longitudinal_velocity,
-        ] = air.turbulence;
-        o.discrete_gust_velocity = air.gust;
-        Ok(flags)
-    }
-
-    /// Writes the dynamic state through `io` (FMU state save and serialization).
-    pub fn save(&self, io: &mut impl StateFields) -> Result<(), String> {
-        let mut omegas = self.slow.modes().omegas_rad_s().to_vec();
-        self.state.clone().fields(&mut omegas, io)
-    }
-
-    /// Restores what [`Simulation::save`] wrote, into a simulation built for the same
-    /// configuration and scenario; on an error nothing changes. The modes are re-solved from
-    /// the saved fuel and temperatures (deterministic, so bit for bit) in the saved order.
-    pub fn restore(&mut self, io: &mut impl StateFields, inputs: &Inputs) -> Result<(), String> {
-        let mut st = self.state.clone();
-        let mut omegas = Vec::new();
-        st.fields(&mut omegas, io)?;
-        let plant = &self.vehicle.plant;
-        let nst = plant.thermal.station_count();
-        let m = &st.models;
-        // Update counters are whole numbers below 2^53 (one more must not overflow).
-        let counters_ok = [m.thermal_k, m.structure_k].iter().all(|k| *k < 1u64 << 53);
-        let o = &self.options;
-        let schedule_ok = counters_ok
-            && st.fast.t_s.is_finite()
-            && m.dt_thermal_s.to_bits() == o.thermal_interval_s.to_bits()
-            && m.schedule_matches(st.fast.t_s, o.structure_interval_s);
-        if st.fast.x.len() != self.vehicle.layout.len()
-            || !schedule_ok
-            || m.modes_temps_k.len() != nst
-            || m.heat_h.len() != nst
-            || m.heat_taw.len() != nst
-            || m.start_surface_k.len() != nst
-            || m.start_structure_k.len() != nst
-            || [&m.start_surface_k, &m.start_structure_k]
-                .iter()
-                .any(|v| v.iter().any(|t| !(t.is_finite() && *t > 0.0)))
-            || omegas.len() != self.slow.modes().count()
-        {
-            return Err("saved simulation state does not match this model".into());
-        }
-        let thermal = plant
-            .thermal
-            .state_from_slice(m.thermal.as_slice())
-            .map_err(|e| e.to_string())?;
-        st.models.thermal = thermal;
-        let modes = st
-            .models
-            .resolve_modes(plant, self.slow.modes(), &omegas)
-            .map_err(|e| e.to_string())?;
-        let mut air = self.air.clone();
-        air.set_state(st.turbulence)?;
-        self.slow.set_modes(modes);
-        self.slow.set_wall(st.models.wall(plant));
-        self.state = st;
-        self.air = air;
-        self.air.prepare(self.state.fast.t_s);
-        // f under the history's inputs, as the saved run had it at hand after its last step:
-        // the outputs' evaluation below when the inputs are still those, else its own.
-        self.ws.held_valid = false;
-        let held = <&[f64; Inputs::COUNT]>::try_from(self.state.step_inputs.as_slice())
-            .ok()
-            .map(Inputs::from_values);
-        let inputs_held = same_bits(&self.state.step_inputs, &inputs.values());
-        if let Some(held) = held.filter(|_| !inputs_held) {
-            let x = &self.state.fast.x;
-            self.ws.held_dx.resize(x.len(), 0.0);
-            self.ws.held_valid = rhs!(self, &held)
-                .eval(
-                    self.state.fast.t_s,
-                    x,
-                    &mut self.ws.held_dx,
-                    &mut self.ws.scratch,
-                )
-                .is_ok();
-        }
-        // The outputs at the restored state with the saved inputs. An evaluation that fails
-        // there (inputs set beyond the envelope just before the save) does not make the state
-        // invalid: the importer's values come from the saved state, and the next step reports
-        // the failure as the original run would have.
-        if self.update_outputs(inputs).is_ok() && inputs_held {
-            self.ws.held_dx.clone_from(&self.ws.first_dx);
-            self.ws.held_valid = true;
-        }
-        Ok(())
-    }
-
-    /// Linearizes the open-loop plant about the current state and the reference controls,
-    /// with one n_z output at the scenario's accelerometer station (see
-    /// [`linearize::linearize`]).
-    pub fn linearize(&self) -> ModelResult<Linearization> {
-        self.linearize_with_stations(&[self.options.accelerometer_station_m])
-    }
-
-    /// [`Simulation::linearize`] with n_z outputs at the body stations `stations_m` (m aft of
-    /// the nose).
-    pub fn linearize_with_stations(&self, stations_m: &[f64]) -> ModelResult<Linearization> {
-        let x = &self.state.fast.x;
-        linearize::linearize(
-            &self.vehicle,
-            &self.law,
-            self.actuation.as_ref(),
-            &self.slow,
-            self.state.fast.t_s,
-            x,
-            stations_m,
-        )
     }
 
     /// Solves the trim again at the current airspeed, altitude, flight-path angle, fuel and
@@ -772,8 +566,8 @@ impl Simulation {
         }
         // the state jumped: the multistep history does not belong to it
         self.state.fast.etd.restart();
-        self.ws.held_valid = false;
-        self.ws.first_inputs = None;
+        self.ws.held.forget();
+        self.ws.first.forget();
         self.update_outputs(&Inputs::default())
     }
 }
@@ -796,88 +590,5 @@ fn error_scales(layout: &Layout, x0: &[f64]) -> Vec<f64> {
     s
 }
 
-/// Logs each saturation once per episode: the flags not warned about before get their message;
-/// `warned` becomes the present flags (a released limit can warn again).
-fn warn_once(warned: &mut u64, events: &mut Vec<(EventLevel, String)>, flags: u64, t_s: f64) {
-    let new = flags & !*warned;
-    for (bit, msg) in SATURATION_MESSAGES {
-        if new & bit != 0 {
-            events.push((EventLevel::Warning, format!("t = {t_s} s: {msg}")));
-        }
-    }
-    *warned = flags;
-}
-
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::model::config::DEFAULT_VEHICLE_JSON;
-    use crate::model::vehicle::default_scenario;
-
-    /// The derivative at the current state with `inputs`, taking from the evaluation before
-    /// what it shares, as an input change at the start of a step does (the bits).
-    fn after(sim: &mut Simulation, inputs: &Inputs) -> Vec<u64> {
-        rhs!(sim, inputs)
-            .eval(
-                sim.state.fast.t_s,
-                &sim.state.fast.x,
-                &mut sim.ws.dx,
-                &mut sim.ws.scratch,
-            )
-            .unwrap();
-        sim.ws.dx.iter().map(|v| v.to_bits()).collect()
-    }
-
-    /// An evaluation after one at the same state that differs only in the elevator takes the
-    /// fuselage, engine and forebody from the first (only the plates and the equations of
-    /// motion are evaluated again); one that differs in the engine's controls as well takes the
-    /// forebody and the fuselage ahead of the aftbody; a gust is evaluated in full. Each
-    /// derivative has the bits of a full evaluation (`regress_*`: the model's own full
-    /// evaluation is the reference).
-    #[test]
-    fn regress_control_surface_reevaluation_is_bit_identical() {
-        let doublet = Inputs {
-            delta_elevator: 0.5f64.to_radians(),
-            ..Inputs::default()
-        };
-        // away from the trim: elastic deflections, pitch rate and a flow off the trim's
-        let mut base = Simulation::new(DEFAULT_VEHICLE_JSON, &default_scenario(), 0.0).unwrap();
-        for k in 0..40 {
-            base.do_step(k as f64 * 0.01, 0.01, &doublet).unwrap();
-        }
-        let elevator = Inputs {
-            delta_elevator: 0.3f64.to_radians(),
-            ..Inputs::default()
-        };
-        let phi = Inputs {
-            delta_equivalence_ratio: 0.01,
-            ..elevator
-        };
-        let gust = Inputs {
-            gust_vertical_velocity: 1.0,
-            ..elevator
-        };
-        let diffuser = Inputs {
-            delta_diffuser_area_ratio: 0.02,
-            ..phi
-        };
-        for (first, second) in [
-            (doublet, elevator),
-            (elevator, phi),
-            (elevator, gust),
-            (phi, elevator),
-            (phi, diffuser),
-        ] {
-            let mut sim = base.clone();
-            after(&mut sim, &first);
-            let reused = after(&mut sim, &second);
-            let mut full = base.clone();
-            full.ws.scratch.forget_kept();
-            assert_eq!(
-                reused,
-                after(&mut full, &second),
-                "{second:?} after {first:?}"
-            );
-        }
-    }
-}
+mod tests;

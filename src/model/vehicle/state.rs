@@ -8,7 +8,7 @@ use crate::model::disturbance::TurbulenceState;
 
 /// Version of the field list below; the FMU state format carries it. Bump it whenever
 /// [`DynamicState::fields`] changes.
-pub const STATE_FIELDS_VERSION: u64 = 12;
+pub const STATE_FIELDS_VERSION: u64 = 13;
 
 /// Everything that evolves in time; the rest of the simulation is fixed once it is built or
 /// derived from this (the eigen-solution is re-solved from `models` on restore).
@@ -18,11 +18,11 @@ pub struct DynamicState {
     pub models: SlowModels,
     /// Saturation flags already warned about (a held saturation is logged once).
     pub warned: u64,
-    /// The inputs of the last step ([`super::Inputs::values`]; empty before the first): a step
+    /// The inputs of the last step ([`super::records::Inputs::values`]; empty before the first): a step
     /// with other inputs ends the exponential integrator's history (f jumps with them),
     /// whether or not the importer read outputs in between.
     pub step_inputs: Vec<f64>,
-    /// The turbulence's committed sample and filter state (zeros when it is off).
+    /// The turbulence's grid origin, committed sample and filter state (zeros when it is off).
     pub turbulence: TurbulenceState,
 }
 
@@ -76,11 +76,12 @@ impl DynamicState {
         io.u64(&mut m.structure_k)?;
         io.u64(&mut self.warned)?;
         io.f64s(&mut self.step_inputs)?;
-        if !(self.step_inputs.is_empty() || self.step_inputs.len() == super::Inputs::COUNT) {
+        if !(self.step_inputs.is_empty() || self.step_inputs.len() == super::records::Inputs::COUNT)
+        {
             return Err(format!(
                 "saved state holds {} step inputs, this FMU has {}",
                 self.step_inputs.len(),
-                super::Inputs::COUNT
+                super::records::Inputs::COUNT
             ));
         }
         io.f64(&mut m.modes_fuel_kg_m)?;
@@ -92,6 +93,7 @@ impl DynamicState {
         io.f64s(&mut m.start_surface_k)?;
         io.f64s(&mut m.start_structure_k)?;
         let tb = &mut self.turbulence;
+        io.f64(&mut tb.t0_s)?;
         io.u64(&mut tb.index)?;
         for v in &mut tb.filter {
             io.f64(v)?;
