@@ -183,13 +183,17 @@ fn ref_fmi3_missing_capabilities_and_bad_calls_are_errors() {
 }
 
 /// The adjoint is the transpose of the directional derivative (FMI 3.0 section 2.2.12):
-/// v^T (J u) = (J^T v)^T u for any seeds u, v. The two sides sum the same Jacobian entries in
-/// another order: equal to round-off (1e-9 relative).
+/// v^T (J u) = (J^T v)^T u for any seeds u, v. The model's derivatives are central finite
+/// differences along the seed (src/fmi2/directional.rs): J u is one difference along u, J^T v
+/// is built from the columns J e_j, so the two sides differ by the differences' truncation
+/// error (7.4e-7 relative measured here); the bound is 1e-5 relative.
 #[test]
 fn analytic_fmi3_adjoint_is_the_transpose_of_the_directional_derivative() {
     let mut f = Fmu3::instantiate("jac").expect("instantiated");
     assert_eq!(f.initialize(0.0), OK);
-    let knowns = [vr3("delta_elevator"), vr3("delta_equivalence_ratio")];
+    // The gust acts on the flow at once; the control increments go through the actuators (on by
+    // default), so their direct feedthrough may be zero.
+    let knowns = [vr3("gust_vertical_velocity"), vr3("delta_elevator")];
     let unknowns = [
         vr3("der_alpha"),
         vr3("der_pitch_rate"),
@@ -230,7 +234,7 @@ fn analytic_fmi3_adjoint_is_the_transpose_of_the_directional_derivative() {
     let rhs: f64 = jtv.iter().zip(&u).map(|(a, b)| a * b).sum();
     assert!(lhs.abs() > 0.0, "a non-trivial Jacobian");
     assert!(
-        (lhs - rhs).abs() <= 1e-9 * lhs.abs(),
+        (lhs - rhs).abs() <= 1e-5 * lhs.abs(),
         "v^T J u = {lhs}, (J^T v)^T u = {rhs}"
     );
 }
