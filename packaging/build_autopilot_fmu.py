@@ -3,7 +3,7 @@
 vehicle's SAS/autopilot law as a controller FMU) for linux64 and, with the mingw tool chain, win64,
 the same way packaging/build_fmu.py builds the vehicle, and its FMI 3.0 FMU
 dist/fmi3/HypersonicAutopilot.fmu (packaging/fmi3_package.py); then the closed-loop system descriptions
-(packaging/system_descriptions.py): dist/HypersonicClosedLoop.ssp and dist/OspSystemStructure.xml.
+(scripts/system_descriptions.py): dist/HypersonicClosedLoop.ssp and dist/OspSystemStructure.xml.
 
     python packaging/build_autopilot_fmu.py [--require-win64]
 

@@ -24,10 +24,10 @@ import time
 
 import numpy as np
 
+import system_descriptions as system
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 DIST = ROOT / "dist"
-sys.path.insert(0, str(ROOT / "packaging"))
-import system_descriptions as system  # noqa: E402
 
 VEHICLE = DIST / "HypersonicVehicle.fmu"
 AUTOPILOT = DIST / "HypersonicAutopilot.fmu"
@@ -182,7 +182,7 @@ def ecos(seconds, step):
 
 
 def container(seconds, step):
-    """fmucontainer -sequential (fmu-manipulation-toolbox) from packaging/system_descriptions.py's
+    """fmucontainer -sequential (fmu-manipulation-toolbox) from scripts/system_descriptions.py's
     description, simulated by fmpy (the container is one FMU)."""
     import subprocess
 
