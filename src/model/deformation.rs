@@ -25,6 +25,14 @@ pub trait BeamDeformation {
         out.clear();
         out.extend(stations_m.iter().map(|&s| self.at(s)));
     }
+
+    /// Writes into `key` (cleared first) what identifies this deflection everywhere, so that a
+    /// result computed from it is reused only where the key is equal; returns false, the
+    /// default, when there is no such key: then nothing computed from it is reused.
+    fn key(&self, key: &mut Vec<u64>) -> bool {
+        key.clear();
+        false
+    }
 }
 
 /// The undeformed (rigid) vehicle.
@@ -34,5 +42,11 @@ pub struct Rigid;
 impl BeamDeformation for Rigid {
     fn at(&self, _s_m: f64) -> BeamPoint {
         BeamPoint::default()
+    }
+
+    /// The rigid vehicle is one deflection: the empty key.
+    fn key(&self, key: &mut Vec<u64>) -> bool {
+        key.clear();
+        true
     }
 }

@@ -56,10 +56,11 @@ impl Aero {
         self.evaluate_reading(inp, out, false)
     }
 
-    /// [`Aero::evaluate`] right after [`Aero::forebody_recorded`] into `out.forebody_march`
-    /// with the same `inp.deformation` (the caller vouches for it): the beam is read from that
-    /// record instead of again. The same results to the bit; a record of another freestream or
-    /// without the beam at every station is not used.
+    /// [`Aero::evaluate`] after [`Aero::forebody_recorded`] into `out.forebody_march`: the beam
+    /// is read from that record instead of again when the record's deformation has the key of
+    /// `inp.deformation` ([`BeamDeformation::key`](crate::model::deformation::BeamDeformation::key)).
+    /// The same results to the bit; a record of another freestream, of another deformation or
+    /// of one without a key, or without the beam at every station, is not used.
     pub fn evaluate_recorded(&self, inp: &AeroInputs, out: &mut AeroOutputs) -> ModelResult<()> {
         self.evaluate_reading(inp, out, true)
     }
@@ -80,7 +81,11 @@ impl Aero {
         let record = &out.forebody_march;
         // the record was marched in this freestream
         let recorded_here = record.start == Some((fs, gamma));
-        if recorded && recorded_here && record.beam.len() == self.mid_stations.len() {
+        let same_deformation = recorded
+            && record.keyed
+            && inp.deformation.key(&mut out.keys_now.deformation)
+            && out.keys_now.deformation == record.deformation_key;
+        if same_deformation && recorded_here && record.beam.len() == self.mid_stations.len() {
             out.beam.clone_from(&record.beam);
         } else {
             beam_at_each(inp.deformation, &self.mid_stations, &mut out.beam)?;
@@ -105,13 +110,15 @@ impl Aero {
     /// share with that one: with only the control-surface deflections changed, the whole
     /// fuselage part (the control surfaces are evaluated again); with the engine's exit state
     /// changed as well, the march up to the first aftbody station. The results have the bits of
-    /// a full evaluation. The caller vouches that `deformation` and `wall` are those of that
-    /// evaluation; the other inputs are compared, and a full evaluation is made when more
-    /// differs.
+    /// a full evaluation. Every input is compared: the plain ones by value, the deformation and
+    /// the wall by their keys (a deformation or wall without a key is never reused), and a
+    /// full evaluation is made when more differs.
     pub fn evaluate_after(&self, inp: &AeroInputs, out: &mut AeroOutputs) -> ModelResult<()> {
         let now = StageInputs::of(inp);
+        out.keys_now.read(inp);
+        let same_keys = out.stage_keys.admit(&out.keys_now);
         let (stage, march) = (out.fuselage_stage.take(), out.aftbody_march);
-        match (stage, march) {
+        match (stage.filter(|_| same_keys), march) {
             (Some(stage), _) if stage.inputs == now => {
                 let (ctx, exit) = self.context(inp)?;
                 self.finish(&ctx, &exit, &stage, out)?;
@@ -151,6 +158,7 @@ impl Aero {
         };
         self.finish(ctx, exit, &stage, out)?;
         out.fuselage_stage = Some(stage);
+        out.stage_keys.read(ctx.inp);
         Ok(())
     }
 }

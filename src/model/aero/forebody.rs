@@ -26,6 +26,10 @@ pub struct ForebodyMarch {
     /// The beam at the lower-forebody panels' mid-stations (work space of the march); at every
     /// panel's mid-station after [`Aero::forebody_recorded`], for [`Aero::evaluate_recorded`].
     pub(super) beam: Vec<BeamPoint>,
+    /// The key of the deformation the beam was read from ([`BeamDeformation::key`]), and
+    /// whether it had one.
+    pub(super) deformation_key: Vec<u64>,
+    pub(super) keyed: bool,
 }
 
 impl Aero {
@@ -92,7 +96,9 @@ impl Aero {
         } else {
             stations
         };
+        record.keyed = false;
         beam_at_each(deformation, read, &mut record.beam)?;
+        record.keyed = deformation.key(&mut record.deformation_key);
         for i in 0..stations.len() {
             let beam = record.beam[i];
             let sigma = g.tau_lower_rad + beam.slope;

@@ -19,6 +19,14 @@ pub trait WallTemperature {
     fn t_wall_panel_k(&self, upper: bool, _panel: usize, s_m: f64) -> f64 {
         self.t_wall_k(upper, s_m)
     }
+
+    /// Writes into `key` (cleared first) what identifies these temperatures everywhere, so
+    /// that a result computed from them is reused only where the key is equal; returns false,
+    /// the default, when there is no such key: then nothing computed from them is reused.
+    fn key(&self, key: &mut Vec<u64>) -> bool {
+        key.clear();
+        false
+    }
 }
 
 /// The same wall temperature everywhere (K).
@@ -28,6 +36,13 @@ pub struct UniformWall(pub f64);
 impl WallTemperature for UniformWall {
     fn t_wall_k(&self, _upper: bool, _s_m: f64) -> f64 {
         self.0
+    }
+
+    /// The temperature's bits.
+    fn key(&self, key: &mut Vec<u64>) -> bool {
+        key.clear();
+        key.push(self.0.to_bits());
+        true
     }
 }
 
@@ -154,10 +169,40 @@ pub struct AeroOutputs {
     /// [`Aero::evaluate_after`].
     pub(super) fuselage_stage: Option<FuselageStage>,
     pub(super) aftbody_march: Option<March>,
+    /// The keys of the deformation and of the wall the fuselage stage was computed with
+    /// ([`BeamDeformation::key`], [`WallTemperature::key`]; empty when either had none), and
+    /// the keys of the present evaluation's (work space).
+    pub(super) stage_keys: StageKeys,
+    pub(super) keys_now: StageKeys,
     /// The steady states on the upper and lower panel of each station from the last march
     /// (work space).
     pub(super) marched: Vec<[FlowState; 2]>,
     /// The friction law of each of their panels, upper and lower (work space,
     /// [`Aero::panel_shear_x5`]).
     pub(super) shear_x5: Vec<f64>,
+}
+
+/// The keys of a deformation and of a wall, as [`BeamDeformation::key`] and
+/// [`WallTemperature::key`] write them.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub(super) struct StageKeys {
+    pub(super) deformation: Vec<u64>,
+    pub(super) wall: Vec<u64>,
+    /// Whether both had keys.
+    pub(super) keyed: bool,
+}
+
+impl StageKeys {
+    /// The keys of `inp`'s deformation and wall.
+    pub(super) fn read(&mut self, inp: &AeroInputs) {
+        let d = inp.deformation.key(&mut self.deformation);
+        let w = inp.wall.key(&mut self.wall);
+        self.keyed = d && w;
+    }
+
+    /// Whether a stage computed with the keys `self` may be reused by an evaluation with
+    /// `now`.
+    pub(super) fn admit(&self, now: &StageKeys) -> bool {
+        self.keyed && now.keyed && self == now
+    }
 }

@@ -37,6 +37,21 @@ impl BeamDeformation for Bent {
             ..BeamPoint::default()
         }
     }
+    /// The length's bits: one bend per length.
+    fn key(&self, key: &mut Vec<u64>) -> bool {
+        key.clear();
+        key.push(self.0.to_bits());
+        true
+    }
+}
+
+/// A deformation read through without its key.
+struct Unkeyed<'a>(&'a dyn BeamDeformation);
+
+impl BeamDeformation for Unkeyed<'_> {
+    fn at(&self, s_m: f64) -> BeamPoint {
+        self.0.at(s_m)
+    }
 }
 
 /// Lift, drag and moment of `aero` at `alpha_rad` with the forebody march in `out` as the
@@ -123,9 +138,9 @@ fn regress_recorded_forebody_march_changes_no_bit() {
 }
 
 /// The beam of the forebody record: after `forebody_recorded`, `evaluate_recorded` gives
-/// the bits of a fresh evaluation; a record of another freestream is not used; and the
-/// record is what it reads (with a deformation other than the recorded one, against its
-/// contract, the panels keep the recorded bend: the forces are not the fresh ones).
+/// the bits of a fresh evaluation; a record of another freestream is not used; a record of
+/// another deformation (another key) is refused, and so is one of a deformation without a key
+/// (the forces are then the fresh ones: before the keys, the panels kept the recorded bend).
 #[test]
 fn regress_recorded_beam_changes_no_bit() {
     let aero = Aero::from_config(&parse(DEFAULT_VEHICLE_JSON).unwrap()).unwrap();
@@ -146,10 +161,83 @@ fn regress_recorded_beam_changes_no_bit() {
     assert_ne!(fresh(&fs, &bent), fresh(&fs, &Rigid));
     aero.forebody_recorded(&fs, a, &bent, &mut out.forebody_march)
         .unwrap();
-    let record_used = forces_of(&aero, &fs, a, &Rigid, &mut out, true);
-    assert_ne!(record_used, fresh(&fs, &Rigid), "the record is read");
+    let stale_key = forces_of(&aero, &fs, a, &Rigid, &mut out, true);
+    assert_eq!(
+        stale_key,
+        fresh(&fs, &Rigid),
+        "another deformation's record"
+    );
+    aero.forebody_recorded(&fs, a, &Unkeyed(&bent), &mut out.forebody_march)
+        .unwrap();
+    assert!(!out.forebody_march.keyed, "a deformation without a key");
+    let unkeyed = forces_of(&aero, &fs, a, &Rigid, &mut out, true);
+    assert_eq!(unkeyed, fresh(&fs, &Rigid), "a record without a key");
     aero.forebody_recorded(&other, a, &bent, &mut out.forebody_march)
         .unwrap();
     let stale = forces_of(&aero, &fs, a, &Rigid, &mut out, true);
     assert_eq!(stale, fresh(&fs, &Rigid), "another freestream");
+}
+
+/// `evaluate_after` reuses the fuselage stage only for the deformation and the wall it was
+/// computed with: after an evaluation, one with only the elevator moved has the bits of a
+/// fresh one (the reuse), and so have those with another wall (another key), another
+/// deformation, or a deformation without a key (refused: `regress_*`, the model's own fresh
+/// evaluation; before the keys, the stage of the old wall would have been taken).
+#[test]
+fn regress_evaluate_after_refuses_a_stale_wall_or_deformation() {
+    let aero = Aero::from_config(&parse(DEFAULT_VEHICLE_JSON).unwrap()).unwrap();
+    let fs = us76(25_000.0).unwrap().flow_at_mach(8.0);
+    let a = 2f64.to_radians();
+    let bent = Bent(aero.geometry().length_m);
+    let fb = aero.forebody(&fs, a, &bent).unwrap();
+    let eval = |beam: &dyn BeamDeformation,
+                wall: &dyn WallTemperature,
+                elevator_rad: f64,
+                out: &mut AeroOutputs,
+                after: bool| {
+        let inp = AeroInputs {
+            freestream: fs,
+            alpha_rad: a,
+            q_rad_s: 0.0,
+            elevator_rad,
+            canard_rad: 0.0,
+            cg_station_m: 0.5 * aero.geometry().length_m,
+            deformation: beam,
+            forebody: &fb,
+            engine_exit: None,
+            wall,
+            piston: PistonTheory::Linear,
+            piston_reference_m_s: None,
+        };
+        if after {
+            aero.evaluate_after(&inp, out).unwrap();
+        } else {
+            aero.evaluate(&inp, out).unwrap();
+        }
+        [out.lift_n_per_m, out.drag_n_per_m, out.moment_nm_per_m].map(f64::to_bits)
+    };
+    let fresh = |beam: &dyn BeamDeformation, wall: &dyn WallTemperature, elevator_rad: f64| {
+        eval(beam, wall, elevator_rad, &mut AeroOutputs::default(), false)
+    };
+    let (cool, hot) = (UniformWall(900.0), UniformWall(1400.0));
+    assert_ne!(
+        fresh(&bent, &cool, 0.1),
+        fresh(&bent, &hot, 0.1),
+        "the wall matters"
+    );
+    let mut out = AeroOutputs::default();
+    eval(&bent, &cool, 0.0, &mut out, false);
+    let cases: [(&dyn BeamDeformation, &UniformWall, f64, &str); 4] = [
+        (&bent, &cool, 0.1, "the elevator moved"),
+        (&bent, &hot, 0.1, "another wall"),
+        (&Rigid, &hot, 0.1, "another deformation"),
+        (&Unkeyed(&bent), &hot, 0.2, "a deformation without a key"),
+    ];
+    for (beam, wall, elevator, what) in cases {
+        assert_eq!(
+            eval(beam, wall, elevator, &mut out, true),
+            fresh(beam, wall, elevator),
+            "{what}"
+        );
+    }
 }

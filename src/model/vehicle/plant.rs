@@ -210,8 +210,7 @@ impl Vehicle {
         }
         let freestream = atmosphere.flow_at_mach(v_air / atmosphere.a_m_s);
         let alpha = rigid.alpha_rad + (controls.gust_up_m_s / v_air).atan();
-        let modes = slow.modes();
-        let deformation = ModalDeformation::new(modes, &x[layout.eta()], &x[layout.eta_dot()]);
+        let deformation = slow.deformation(&x[layout.eta()], &x[layout.eta_dot()]);
         let forebody = match march {
             Some(r) => plant
                 .aero
@@ -293,8 +292,8 @@ impl Vehicle {
             }
         };
         let modes = slow.modes();
-        let deformation = ModalDeformation::new(modes, &x[layout.eta()], &x[layout.eta_dot()]);
-        let wall = slow.wall().at(t_s);
+        let deformation = slow.deformation(&x[layout.eta()], &x[layout.eta_dot()]);
+        let wall = slow.wall_at(t_s);
         let aero_in = AeroInputs {
             freestream: f.freestream,
             alpha_rad: f.alpha,
@@ -312,7 +311,7 @@ impl Vehicle {
         if after {
             plant.aero.evaluate_after(&aero_in, &mut scratch.aero)?;
         } else {
-            // `front` has just recorded the forebody with this deformation
+            // `front` has just recorded the forebody (its beam is reused when the keys agree)
             plant.aero.evaluate_recorded(&aero_in, &mut scratch.aero)?;
             scratch.kept_x.clear();
             scratch.kept_x.extend_from_slice(x);

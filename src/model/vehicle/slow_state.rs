@@ -3,7 +3,7 @@
 //! marked by a new epoch, and the scratch of a mode re-solution.
 
 use crate::model::aero::WallTemperature;
-use crate::model::structure::{ModeWork, Modes, TemperatureProfile};
+use crate::model::structure::{ModalDeformation, ModeWork, Modes, TemperatureProfile};
 
 /// Scratch of a mode re-solution inside doStep: structure temperatures, the profile and its
 /// points, and the eigen-solution's buffers (allocated at the first re-solution, reused).
@@ -52,6 +52,22 @@ impl SlowState {
 
     pub fn wall(&self) -> &StationWall {
         &self.wall
+    }
+
+    /// The wall at the time `t_s` (s), keyed by this state's epoch
+    /// ([`WallTemperature::key`]).
+    pub fn wall_at(&self, t_s: f64) -> WallAt<'_> {
+        WallAt {
+            identity: Some(self.epoch),
+            ..self.wall.at(t_s)
+        }
+    }
+
+    /// The deflection of the latest modes with coordinates `eta` (m) and rates `eta_dot`
+    /// (m/s), keyed by this state's epoch
+    /// ([`BeamDeformation::key`](crate::model::deformation::BeamDeformation::key)).
+    pub fn deformation<'a>(&'a self, eta: &'a [f64], eta_dot: &'a [f64]) -> ModalDeformation<'a> {
+        ModalDeformation::keyed(&self.modes, eta, eta_dot, self.epoch)
     }
 
     /// Identity of the contents: equal epochs, equal contents (a clone keeps it; any change
@@ -158,6 +174,7 @@ impl StationWall {
         WallAt {
             wall: self,
             frac: interval_fraction(t_s, self.t_start_s, self.span_s),
+            identity: None,
         }
     }
 }
@@ -184,6 +201,8 @@ pub fn blend(a: f64, b: f64, frac: f64) -> f64 {
 pub struct WallAt<'a> {
     wall: &'a StationWall,
     frac: f64,
+    /// An identity of the wall's contents given by its owner ([`SlowState::wall_at`]).
+    identity: Option<u64>,
 }
 
 impl WallTemperature for WallAt<'_> {
@@ -203,5 +222,17 @@ impl WallTemperature for WallAt<'_> {
             w.end.t_wall_panel_k(upper, panel, s_m),
             self.frac,
         )
+    }
+
+    /// The wall's identity and the bits of the fraction of its interval; none without an
+    /// identity.
+    fn key(&self, key: &mut Vec<u64>) -> bool {
+        key.clear();
+        let Some(identity) = self.identity else {
+            return false;
+        };
+        key.push(identity);
+        key.push(self.frac.to_bits());
+        true
     }
 }

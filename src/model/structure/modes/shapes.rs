@@ -331,6 +331,8 @@ pub struct ModalDeformation<'a> {
     pub eta_dot: &'a [f64],
     /// Where the last look-up in the station table ended (see [`Modes::tabulate`]).
     hint: Cell<usize>,
+    /// An identity of `modes`' contents given by their owner ([`ModalDeformation::keyed`]).
+    identity: Option<u64>,
 }
 
 impl<'a> ModalDeformation<'a> {
@@ -341,6 +343,17 @@ impl<'a> ModalDeformation<'a> {
             eta,
             eta_dot,
             hint: Cell::new(0),
+            identity: None,
+        }
+    }
+
+    /// [`ModalDeformation::new`] with a key ([`BeamDeformation::key`]): `identity` names the
+    /// contents of `modes` (equal identities, equal modes), as their owner keeps it (the slow
+    /// state's epoch), and the key adds the coordinates and rates.
+    pub fn keyed(modes: &'a Modes, eta: &'a [f64], eta_dot: &'a [f64], identity: u64) -> Self {
+        ModalDeformation {
+            identity: Some(identity),
+            ..ModalDeformation::new(modes, eta, eta_dot)
         }
     }
 }
@@ -396,6 +409,21 @@ impl BeamDeformation for ModalDeformation<'_> {
             4 => self.walk::<4>(stations_m, out),
             _ => self.walk::<0>(stations_m, out),
         }
+    }
+
+    /// The modes' identity, the retained count, and the bits of the coordinates and rates the
+    /// deflection reads; none without an identity.
+    fn key(&self, key: &mut Vec<u64>) -> bool {
+        key.clear();
+        let Some(identity) = self.identity else {
+            return false;
+        };
+        let n = self.retained();
+        key.push(identity);
+        key.push(n as u64);
+        key.extend(self.eta[..n].iter().map(|e| e.to_bits()));
+        key.extend(self.eta_dot[..n].iter().map(|e| e.to_bits()));
+        true
     }
 }
 
