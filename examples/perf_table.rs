@@ -373,6 +373,8 @@ fn main() {
     );
     let (_, reference) = run(0.01, Some(RK4), Some(REFERENCE_STEP_S));
     let excursion = excursions(&reference);
+    // a blank line: the table is a table of its own, not the list item above
+    println!();
     print!("| communication step (s) | integrator | real-time factor |");
     for n in COMPARED {
         print!(" {n} error / excursion |");
