@@ -7,6 +7,7 @@ use crate::model::atmosphere::us76;
 use crate::model::config::{parse, DEFAULT_VEHICLE_JSON};
 use crate::model::deformation::Rigid;
 use crate::model::deformation::{BeamDeformation, BeamPoint};
+use crate::model::flow::ForebodyFlow;
 use crate::model::gas::oblique_shock;
 
 /// The shock angle recovered from the pressure jump is the oblique-shock solver's (NACA 1135
@@ -77,26 +78,61 @@ fn forces_of(
     recorded: bool,
 ) -> [u64; 3] {
     let fb = aero.forebody(fs, alpha_rad, beam).unwrap();
-    let wall = aero.default_wall();
-    let inp = AeroInputs {
-        freestream: *fs,
+    let at = Point {
+        fs,
         alpha_rad,
-        q_rad_s: 0.0,
+        forebody: &fb,
         elevator_rad: 0.0,
+    };
+    let how = if recorded { How::Recorded } else { How::Full };
+    evaluated(aero, &at, beam, &aero.default_wall(), out, how)
+}
+
+/// The plain inputs of a test evaluation.
+struct Point<'a> {
+    fs: &'a FlowState,
+    alpha_rad: f64,
+    forebody: &'a ForebodyFlow,
+    elevator_rad: f64,
+}
+
+/// Which entry point evaluates.
+#[derive(Clone, Copy)]
+enum How {
+    Full,
+    Recorded,
+    After,
+}
+
+/// The bits of lift, drag and moment of `aero` at `at` with `beam` and `wall`, by `how`.
+fn evaluated(
+    aero: &Aero,
+    at: &Point,
+    beam: &dyn BeamDeformation,
+    wall: &dyn WallTemperature,
+    out: &mut AeroOutputs,
+    how: How,
+) -> [u64; 3] {
+    let inp = AeroInputs {
+        freestream: *at.fs,
+        alpha_rad: at.alpha_rad,
+        q_rad_s: 0.0,
+        elevator_rad: at.elevator_rad,
         canard_rad: 0.0,
         cg_station_m: 0.5 * aero.geometry().length_m,
         deformation: beam,
-        forebody: &fb,
+        forebody: at.forebody,
         engine_exit: None,
-        wall: &wall,
+        wall,
         piston: PistonTheory::Linear,
         piston_reference_m_s: None,
     };
-    if recorded {
-        aero.evaluate_recorded(&inp, out).unwrap();
-    } else {
-        aero.evaluate(&inp, out).unwrap();
+    match how {
+        How::Full => aero.evaluate(&inp, out),
+        How::Recorded => aero.evaluate_recorded(&inp, out),
+        How::After => aero.evaluate_after(&inp, out),
     }
+    .unwrap();
     [out.lift_n_per_m, out.drag_n_per_m, out.moment_nm_per_m].map(f64::to_bits)
 }
 
@@ -195,26 +231,20 @@ fn regress_evaluate_after_refuses_a_stale_wall_or_deformation() {
                 elevator_rad: f64,
                 out: &mut AeroOutputs,
                 after: bool| {
-        let inp = AeroInputs {
-            freestream: fs,
+        let at = Point {
+            fs: &fs,
             alpha_rad: a,
-            q_rad_s: 0.0,
-            elevator_rad,
-            canard_rad: 0.0,
-            cg_station_m: 0.5 * aero.geometry().length_m,
-            deformation: beam,
             forebody: &fb,
-            engine_exit: None,
-            wall,
-            piston: PistonTheory::Linear,
-            piston_reference_m_s: None,
+            elevator_rad,
         };
-        if after {
-            aero.evaluate_after(&inp, out).unwrap();
-        } else {
-            aero.evaluate(&inp, out).unwrap();
-        }
-        [out.lift_n_per_m, out.drag_n_per_m, out.moment_nm_per_m].map(f64::to_bits)
+        evaluated(
+            &aero,
+            &at,
+            beam,
+            wall,
+            out,
+            if after { How::After } else { How::Full },
+        )
     };
     let fresh = |beam: &dyn BeamDeformation, wall: &dyn WallTemperature, elevator_rad: f64| {
         eval(beam, wall, elevator_rad, &mut AeroOutputs::default(), false)
