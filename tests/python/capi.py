@@ -8,6 +8,7 @@ The logger callback records every message, so a test can assert what the FMU log
 import ctypes
 import pathlib
 import xml.etree.ElementTree as ET
+from collections.abc import Callable, Sequence
 from ctypes import (
     CFUNCTYPE,
     POINTER,
@@ -20,6 +21,8 @@ from ctypes import (
     c_uint,
     c_void_p,
 )
+
+from fmpy.model_description import ModelDescription
 
 #: The default experiment's communication step, s: modelDescription.xml's DefaultExperiment
 #: stepSize (the one definition the Python tests read).
@@ -40,7 +43,7 @@ def fnv1a64(data: bytes) -> int:
     return h
 
 
-def vr(md, name: str) -> int:
+def vr(md: ModelDescription, name: str) -> int:
     """The value reference of the variable `name` of a parsed modelDescription (fmpy's), the one
     lookup every test uses; a KeyError names a variable the XML does not have."""
     for v in md.modelVariables:
@@ -131,67 +134,113 @@ SIGNATURES = {
 }
 
 
-def load(so_path):
-    """Loads the FMU's shared library (CDLL: calls release the GIL) with typed functions."""
+def load(so_path: str | pathlib.Path, signatures: dict | None = None) -> ctypes.CDLL:
+    """Loads the FMU's shared library (CDLL: calls release the GIL) with typed functions
+    (`signatures`: name -> (restype, argtypes); FMI 2.0's by default)."""
     lib = ctypes.CDLL(str(so_path))
-    for name, (res, args) in SIGNATURES.items():
+    for name, (res, args) in (SIGNATURES if signatures is None else signatures).items():
         f = getattr(lib, name)
         f.restype = res
         f.argtypes = args
     return lib
 
 
-def vr_array(vrs):
+def vr_array(vrs: Sequence[int]) -> ctypes.Array:
+    """The value references as a C array of fmi2ValueReference (FMI 3.0's is the same uint32)."""
     return (fmi2ValueReference * len(vrs))(*vrs)
 
 
 class Log:
     """Collects (status, category, message) of every logger call."""
 
-    def __init__(self):
-        self.records = []
-        self.instance_names = []
+    def __init__(self) -> None:
+        self.records: list[tuple[int, str, str]] = []
+        self.instance_names: list[str] = []
         self.callback = LOGGER(self._log)
 
-    def _log(self, env, name, status, category, fmt, arg):
+    def _log(
+        self,
+        env: int | None,
+        name: bytes | None,
+        status: int,
+        category: bytes | None,
+        fmt: bytes | None,
+        arg: bytes | None,
+    ) -> None:
         text = arg.decode("utf-8", "replace") if fmt == b"%s" and arg else (fmt or b"").decode()
+        self.record(status, category, text, name)
+
+    def record(self, status: int, category: bytes | None, text: str, name: bytes | None) -> None:
+        """One message, as the FMU logged it (FMI 3.0's logger gives no instance name: None)."""
         self.records.append((status, (category or b"").decode(), text))
         self.instance_names.append((name or b"").decode("utf-8", "replace"))
 
-    def messages(self):
+    def messages(self) -> list[str]:
         return [m for _, _, m in self.records]
 
-    def text(self):
+    def text(self) -> str:
         return "\n".join(self.messages())
 
-    def clear(self):
+    def clear(self) -> None:
         self.records.clear()
         self.instance_names.clear()
 
 
-def _bytes(s):
+def _bytes(s: str | bytes) -> bytes:
     return s if isinstance(s, bytes) else s.encode()
 
 
 #: Sentinel: pass the GUID of modelDescription.xml.
 FROM_XML = object()
 
+#: The four FMI 2.0 types, by the names of fmpy's model description.
+KINDS = ("Real", "Integer", "Boolean", "String")
+
 
 class Instance:
-    """One instance through the raw C API. `status` values are returned, never raised."""
+    """One instance through the raw C API. `status` values are returned, never raised.
+
+    The methods are those of every standard's wrapper (`capi3.Instance` has the same for FMI
+    3.0), so one list of wrong calls serves both: values by FMI 2.0 kind (Real, Integer,
+    Boolean, String), `fn(name)` for the functions both standards have under their own names."""
+
+    #: The standard whose C functions this wrapper calls.
+    STANDARD = 2
+    #: The functions both standards have: neutral name -> this standard's C name.
+    NAMES = {
+        "FreeInstance": "fmi2FreeInstance",
+        "SetDebugLogging": "fmi2SetDebugLogging",
+        "ExitInitializationMode": "fmi2ExitInitializationMode",
+        "Terminate": "fmi2Terminate",
+        "Reset": "fmi2Reset",
+        "GetFMUState": "fmi2GetFMUstate",
+        "SetFMUState": "fmi2SetFMUstate",
+        "FreeFMUState": "fmi2FreeFMUstate",
+        "SerializedFMUStateSize": "fmi2SerializedFMUstateSize",
+        "SerializeFMUState": "fmi2SerializeFMUstate",
+        "DeserializeFMUState": "fmi2DeSerializeFMUstate",
+        "GetDirectionalDerivative": "fmi2GetDirectionalDerivative",
+    }
+    #: kind -> (getter, setter, C type of a value).
+    ACCESS = {
+        "Real": ("fmi2GetReal", "fmi2SetReal", fmi2Real),
+        "Integer": ("fmi2GetInteger", "fmi2SetInteger", fmi2Integer),
+        "Boolean": ("fmi2GetBoolean", "fmi2SetBoolean", fmi2Boolean),
+        "String": ("fmi2GetString", "fmi2SetString", fmi2String),
+    }
 
     def __init__(
         self,
-        lib,
-        md,
-        resource_uri,
-        name="capi",
-        guid=FROM_XML,
-        fmu_type=CO_SIMULATION,
-        logger=True,
-        callbacks=True,
-        logging_on=False,
-    ):
+        lib: ctypes.CDLL,
+        md: ModelDescription,
+        resource_uri: str | None,
+        name: str | bytes | None = "capi",
+        guid: str | object | None = FROM_XML,
+        fmu_type: int = CO_SIMULATION,
+        logger: bool = True,
+        callbacks: bool = True,
+        logging_on: bool = False,
+    ) -> None:
         self.lib = lib
         self.md = md
         self.log = Log()
@@ -213,122 +262,174 @@ class Instance:
         )
         self.t = 0.0
 
+    def fn(self, name: str) -> Callable[..., int | None]:
+        """The C function of this standard that the neutral `name` (a key of NAMES) stands for."""
+        return getattr(self.lib, self.NAMES[name])
+
     # ---- lifecycle ----
-    def free(self):
+    def free(self) -> None:
         if self.c:
-            self.lib.fmi2FreeInstance(self.c)
+            self.fn("FreeInstance")(self.c)
             self.c = None
 
-    def setup(self, start=0.0, stop=None):
-        s = self.lib.fmi2SetupExperiment(self.c, 0, 0.0, start, int(stop is not None), 0.0 if stop is None else stop)
+    def experiment(self, tolerance: float | None, start: float, stop: float | None) -> int:
+        """The call that sets the experiment (fmi2SetupExperiment)."""
+        return self.lib.fmi2SetupExperiment(
+            self.c, int(tolerance is not None), tolerance or 0.0, start, int(stop is not None), stop or 0.0
+        )
+
+    def setup(self, start: float = 0.0, stop: float | None = None) -> int:
+        s = self.experiment(None, start, stop)
         if s == OK:
             self.t = start
         return s
 
-    def enter_init(self):
+    def enter_init(self) -> int:
         return self.lib.fmi2EnterInitializationMode(self.c)
 
-    def exit_init(self):
-        return self.lib.fmi2ExitInitializationMode(self.c)
+    def exit_init(self) -> int:
+        return self.fn("ExitInitializationMode")(self.c)
 
-    def initialize(self, start=0.0, stop=None):
-        """setupExperiment, enter and exit initialization; asserts each returns fmi2OK."""
+    def terminate(self) -> int:
+        return self.fn("Terminate")(self.c)
+
+    def reset(self) -> int:
+        return self.fn("Reset")(self.c)
+
+    def initialize(self, start: float = 0.0, stop: float | None = None) -> "Instance":
+        """The experiment, enter and exit initialization; asserts each returns OK."""
         for s in (self.setup(start, stop), self.enter_init(), self.exit_init()):
             assert s == OK, self.log.text()
         return self
 
-    def step(self, h, t=None):
-        """fmi2DoStep from `t` (default: the time this wrapper tracks) by `h`."""
+    def do_step(self, t: float, h: float) -> int:
+        """One step from `t` by `h`, its status (the time this wrapper tracks unchanged)."""
+        return self.lib.fmi2DoStep(self.c, t, h, 1)
+
+    def step(self, h: float, t: float | None = None) -> int:
+        """A step from `t` (default: the time this wrapper tracks) by `h`."""
         t = self.t if t is None else t
-        s = self.lib.fmi2DoStep(self.c, t, h, 1)
+        s = self.do_step(t, h)
         if s == OK:
             self.t = t + h
         return s
 
     # ---- values ----
-    def get_real(self, vrs):
-        out = (fmi2Real * len(vrs))()
-        s = self.lib.fmi2GetReal(self.c, vr_array(vrs), len(vrs), out)
+    def vr(self, name: str) -> int:
+        return vr(self.md, name)
+
+    def vrs_of(self, kind: str) -> list[int]:
+        """The value references of every variable of the FMI 2.0 type `kind`."""
+        return [v.valueReference for v in self.md.modelVariables if v.type == kind]
+
+    def unknown_vr(self, kind: str) -> int:
+        """A value reference no variable of `kind` has (the first after the last one)."""
+        return len(self.vrs_of(kind))
+
+    def n_values(self, vrs: Sequence[int]) -> int:
+        """The number of values `vrs` stand for (one each: FMI 2.0 has scalars only)."""
+        return len(vrs)
+
+    def buffer(self, kind: str, values: Sequence | int) -> ctypes.Array:
+        """A C array of `kind`'s values: `values` itself, or that many zeros."""
+        ctype = self.ACCESS[kind][2]
+        return (ctype * values)() if isinstance(values, int) else (ctype * len(values))(*values)
+
+    def get_raw(self, kind: str, vrs: Sequence[int] | None, n: int, values: ctypes.Array | None) -> int:
+        """The getter of `kind` with the arguments as given (None: a NULL pointer)."""
+        return getattr(self.lib, self.ACCESS[kind][0])(self.c, None if vrs is None else vr_array(vrs), n, values)
+
+    def set_raw(self, kind: str, vrs: Sequence[int] | None, n: int, values: ctypes.Array | None) -> int:
+        """The setter of `kind` with the arguments as given (None: a NULL pointer)."""
+        return getattr(self.lib, self.ACCESS[kind][1])(self.c, None if vrs is None else vr_array(vrs), n, values)
+
+    def get(self, kind: str, vrs: Sequence[int]) -> tuple[int, list]:
+        """The values of `vrs` (strings decoded, None for NULL)."""
+        out = self.buffer(kind, self.n_values(vrs))
+        s = self.get_raw(kind, vrs, len(vrs), out)
+        if kind == "String":
+            return s, [None if v is None else v.decode() for v in out]
         return s, list(out)
 
-    def get_integer(self, vrs):
-        out = (fmi2Integer * len(vrs))()
-        s = self.lib.fmi2GetInteger(self.c, vr_array(vrs), len(vrs), out)
-        return s, list(out)
+    def set(self, kind: str, vrs: Sequence[int], values: Sequence) -> int:
+        if kind == "String":
+            values = [_bytes(v) for v in values]
+        elif kind == "Boolean":
+            values = [int(v) for v in values]
+        return self.set_raw(kind, vrs, len(vrs), self.buffer(kind, values))
 
-    def get_boolean(self, vrs):
-        out = (fmi2Boolean * len(vrs))()
-        s = self.lib.fmi2GetBoolean(self.c, vr_array(vrs), len(vrs), out)
-        return s, list(out)
+    def get_real(self, vrs: Sequence[int]) -> tuple[int, list]:
+        return self.get("Real", vrs)
 
-    def get_string(self, vrs):
-        out = (fmi2String * len(vrs))()
-        s = self.lib.fmi2GetString(self.c, vr_array(vrs), len(vrs), out)
-        return s, [None if v is None else v.decode() for v in out]
+    def get_integer(self, vrs: Sequence[int]) -> tuple[int, list]:
+        return self.get("Integer", vrs)
 
-    def set_real(self, vrs, values):
-        return self.lib.fmi2SetReal(self.c, vr_array(vrs), len(vrs), (fmi2Real * len(vrs))(*values))
+    def get_boolean(self, vrs: Sequence[int]) -> tuple[int, list]:
+        return self.get("Boolean", vrs)
 
-    def set_integer(self, vrs, values):
-        return self.lib.fmi2SetInteger(self.c, vr_array(vrs), len(vrs), (fmi2Integer * len(vrs))(*values))
+    def get_string(self, vrs: Sequence[int]) -> tuple[int, list]:
+        return self.get("String", vrs)
 
-    def set_boolean(self, vrs, values):
-        return self.lib.fmi2SetBoolean(
-            self.c, vr_array(vrs), len(vrs), (fmi2Boolean * len(vrs))(*[int(v) for v in values])
-        )
+    def set_real(self, vrs: Sequence[int], values: Sequence[float]) -> int:
+        return self.set("Real", vrs, values)
 
-    def set_string(self, vrs, values):
-        return self.lib.fmi2SetString(
-            self.c, vr_array(vrs), len(vrs), (fmi2String * len(vrs))(*[v.encode() for v in values])
-        )
+    def set_integer(self, vrs: Sequence[int], values: Sequence[int]) -> int:
+        return self.set("Integer", vrs, values)
 
-    def snapshot(self):
+    def set_boolean(self, vrs: Sequence[int], values: Sequence[bool]) -> int:
+        return self.set("Boolean", vrs, values)
+
+    def set_string(self, vrs: Sequence[int], values: Sequence[str]) -> int:
+        return self.set("String", vrs, values)
+
+    def snapshot(self) -> dict[str, list | None]:
         """Every variable's value (all four types), or None where reading is not allowed."""
         out = {}
-        for kind, getter in (
-            ("Real", self.get_real),
-            ("Integer", self.get_integer),
-            ("Boolean", self.get_boolean),
-            ("String", self.get_string),
-        ):
-            vrs = [v.valueReference for v in self.md.modelVariables if v.type == kind]
-            s, vals = getter(vrs)
+        for kind in KINDS:
+            s, vals = self.get(kind, self.vrs_of(kind))
             out[kind] = vals if s == OK else None
         return out
 
-    def real_status(self, kind=LAST_SUCCESSFUL_TIME):
+    def directional(self, unknowns: Sequence[int], knowns: Sequence[int], seed: Sequence[float]) -> int:
+        """The directional derivative of `unknowns` along `seed` in `knowns`, its status."""
+        out = (fmi2Real * self.n_values(unknowns))()
+        return self.fn("GetDirectionalDerivative")(
+            self.c, vr_array(unknowns), len(unknowns), vr_array(knowns), len(knowns), self.buffer("Real", seed), out
+        )
+
+    def real_status(self, kind: int = LAST_SUCCESSFUL_TIME) -> tuple[int, float]:
         v = fmi2Real()
         return self.lib.fmi2GetRealStatus(self.c, kind, byref(v)), v.value
 
-    def boolean_status(self, kind=TERMINATED):
+    def boolean_status(self, kind: int = TERMINATED) -> tuple[int, int]:
         v = fmi2Boolean()
         return self.lib.fmi2GetBooleanStatus(self.c, kind, byref(v)), v.value
 
     # ---- FMU state ----
-    def get_state(self, state=None):
+    def get_state(self, state: int | None = None) -> tuple[int, int | None]:
         st = fmi2FMUstate(state)
-        s = self.lib.fmi2GetFMUstate(self.c, byref(st))
+        s = self.fn("GetFMUState")(self.c, byref(st))
         return s, st.value
 
-    def set_state(self, state):
-        return self.lib.fmi2SetFMUstate(self.c, state)
+    def set_state(self, state: int | None) -> int:
+        return self.fn("SetFMUState")(self.c, state)
 
-    def free_state(self, state):
+    def free_state(self, state: int | None) -> tuple[int, int | None]:
         st = fmi2FMUstate(state)
-        s = self.lib.fmi2FreeFMUstate(self.c, byref(st))
+        s = self.fn("FreeFMUState")(self.c, byref(st))
         return s, st.value
 
-    def serialize(self, state):
+    def serialize(self, state: int | None) -> tuple[int, bytes | None]:
         n = c_size_t()
-        s = self.lib.fmi2SerializedFMUstateSize(self.c, state, byref(n))
+        s = self.fn("SerializedFMUStateSize")(self.c, state, byref(n))
         if s != OK:
             return s, None
         buf = ctypes.create_string_buffer(n.value)
-        s = self.lib.fmi2SerializeFMUstate(self.c, state, buf, n.value)
+        s = self.fn("SerializeFMUState")(self.c, state, buf, n.value)
         return s, buf.raw if s == OK else None
 
-    def deserialize(self, data):
+    def deserialize(self, data: bytes) -> tuple[int, int | None]:
         st = fmi2FMUstate()
         buf = ctypes.create_string_buffer(bytes(data), len(data))
-        s = self.lib.fmi2DeSerializeFMUstate(self.c, buf, len(data), byref(st))
+        s = self.fn("DeserializeFMUState")(self.c, buf, len(data), byref(st))
         return s, st.value
