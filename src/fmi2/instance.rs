@@ -391,10 +391,10 @@ impl Model for Vehicle {
         self.changed_inputs = 0;
     }
 
-    fn get_real(&mut self, at: &Phase, vrs: &[u32], out: &mut [f64]) -> Status {
+    fn get_real(&mut self, at: &Phase, func: &str, vrs: &[u32], out: &mut [f64]) -> Status {
         self.get_values(
             at,
-            "fmi2GetReal",
+            func,
             (&vars::REAL_VARS, &vars::REAL_FEEDTHROUGH),
             vrs,
             out,
@@ -402,10 +402,10 @@ impl Model for Vehicle {
         )
     }
 
-    fn get_integer(&mut self, at: &Phase, vrs: &[u32], out: &mut [i32]) -> Status {
+    fn get_integer(&mut self, at: &Phase, func: &str, vrs: &[u32], out: &mut [i32]) -> Status {
         self.get_values(
             at,
-            "fmi2GetInteger",
+            func,
             (&vars::INTEGER_VARS, &vars::INTEGER_FEEDTHROUGH),
             vrs,
             out,
@@ -414,10 +414,10 @@ impl Model for Vehicle {
     }
 
     /// Booleans as fmi2Boolean (C int, 0 or 1).
-    fn get_boolean(&mut self, at: &Phase, vrs: &[u32], out: &mut [i32]) -> Status {
+    fn get_boolean(&mut self, at: &Phase, func: &str, vrs: &[u32], out: &mut [i32]) -> Status {
         self.get_values(
             at,
-            "fmi2GetBoolean",
+            func,
             (&vars::BOOLEAN_VARS, &vars::BOOLEAN_FEEDTHROUGH),
             vrs,
             out,
@@ -426,8 +426,13 @@ impl Model for Vehicle {
     }
 
     /// Returns pointers valid until the next call on this instance.
-    fn get_string(&mut self, _at: &Phase, vrs: &[u32]) -> Result<Vec<*const libc::c_char>, Status> {
-        self.check_vrs("fmi2GetString", vrs, &vars::STRING_VARS)?;
+    fn get_string(
+        &mut self,
+        _at: &Phase,
+        func: &str,
+        vrs: &[u32],
+    ) -> Result<Vec<*const libc::c_char>, Status> {
+        self.check_vrs(func, vrs, &vars::STRING_VARS)?;
         self.string_cache = vrs
             .iter()
             .map(|&vr| fmi2_export::logger::to_cstring(&self.values.strings[vr as usize]))
@@ -435,11 +440,11 @@ impl Model for Vehicle {
         Ok(self.string_cache.iter().map(|c| c.as_ptr()).collect())
     }
 
-    fn set_real(&mut self, at: &Phase, vrs: &[u32], vals: &[f64]) -> Status {
+    fn set_real(&mut self, at: &Phase, func: &str, vrs: &[u32], vals: &[f64]) -> Status {
         let before = self.input_bits();
         let s = self.set_values(
             at,
-            ("fmi2SetReal", &vars::REAL_VARS[..]),
+            (func, &vars::REAL_VARS[..]),
             vrs,
             vals,
             |v| v.is_finite(),
@@ -453,10 +458,10 @@ impl Model for Vehicle {
         s
     }
 
-    fn set_integer(&mut self, at: &Phase, vrs: &[u32], vals: &[i32]) -> Status {
+    fn set_integer(&mut self, at: &Phase, func: &str, vrs: &[u32], vals: &[i32]) -> Status {
         self.set_values(
             at,
-            ("fmi2SetInteger", &vars::INTEGER_VARS[..]),
+            (func, &vars::INTEGER_VARS[..]),
             vrs,
             vals,
             |_| true,
@@ -464,10 +469,10 @@ impl Model for Vehicle {
         )
     }
 
-    fn set_boolean(&mut self, at: &Phase, vrs: &[u32], vals: &[bool]) -> Status {
+    fn set_boolean(&mut self, at: &Phase, func: &str, vrs: &[u32], vals: &[bool]) -> Status {
         self.set_values(
             at,
-            ("fmi2SetBoolean", &vars::BOOLEAN_VARS[..]),
+            (func, &vars::BOOLEAN_VARS[..]),
             vrs,
             vals,
             |_| true,
@@ -475,10 +480,10 @@ impl Model for Vehicle {
         )
     }
 
-    fn set_string(&mut self, at: &Phase, vrs: &[u32], vals: &[String]) -> Status {
+    fn set_string(&mut self, at: &Phase, func: &str, vrs: &[u32], vals: &[String]) -> Status {
         self.set_values(
             at,
-            ("fmi2SetString", &vars::STRING_VARS[..]),
+            (func, &vars::STRING_VARS[..]),
             vrs,
             vals,
             |_| true,
@@ -492,15 +497,15 @@ impl Model for Vehicle {
     fn directional_derivative(
         &mut self,
         at: &Phase,
+        func: &str,
         unknowns: &[u32],
         knowns: &[u32],
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Status {
-        const FUNC: &str = "fmi2GetDirectionalDerivative";
         let idx = match super::directional::check(unknowns, knowns, dv_known) {
             Ok(i) => i,
-            Err(e) => return self.err(&format!("{FUNC}: {e}")),
+            Err(e) => return self.err(&format!("{func}: {e}")),
         };
         let s = self.ensure_outputs(at);
         if s != fmi2OK {
@@ -521,12 +526,12 @@ impl Model for Vehicle {
             Ok(false) => fmi2OK,
             Ok(true) => {
                 self.logger.warning(&format!(
-                    "{FUNC}: a saturation limit lies within the finite-difference step: the \
+                    "{func}: a saturation limit lies within the finite-difference step: the \
                      derivative does not exist there; returned the mean of the one-sided slopes"
                 ));
                 fmi2Warning
             }
-            Err(e) => self.err(&format!("{FUNC}: {e}")),
+            Err(e) => self.err(&format!("{func}: {e}")),
         }
     }
 

@@ -10,6 +10,7 @@ an importer treat an instance that returned fmi3Error as terminated (section 2.3
 Setable"); this FMU stays usable, and the suite checks that it does.
 
 One list of cases serves both standards; a case of one standard only says so and why (`only`).
+The messages of an FMI 3.0 call name FMI 3.0 functions only: none contains "fmi2".
 """
 
 import ctypes
@@ -622,6 +623,8 @@ def test_wrong_call_is_rejected_and_harmless(makers, references, standard, case)
     assert _expected(case, standard).lower() in text.lower(), text
     errors = [r for r in inst.log.records if r[0] == ERROR]
     assert errors, "the rejected call logged no error"
+    if standard == 3:
+        assert "fmi2" not in text, f"an FMI 3.0 call's message names an FMI 2.0 function: {text}"
     assert inst.snapshot() == before, "a rejected call changed a value"
     assert continue_legally(inst, case.phase) == references[standard, case.phase]
 
@@ -708,6 +711,8 @@ def test_instantiate_rejects(makers, standard, kwargs, expect_log):
     inst = make(**kwargs)
     assert not inst.c
     assert expect_log.lower() in inst.log.text().lower(), inst.log.text()
+    if standard == 3:
+        assert "fmi2" not in inst.log.text()
     # The process lives and the next proper instance works.
     make().initialize()
 

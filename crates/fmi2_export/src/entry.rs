@@ -176,12 +176,12 @@ pub unsafe fn get_values<M: Model, T>(
     vr: *const fmi2ValueReference,
     nvr: size_t,
     value: *mut T,
-    read: impl FnOnce(&mut Instance<M>, &[u32], &mut [T]) -> fmi2Status,
+    read: impl FnOnce(&mut Instance<M>, &str, &[u32], &mut [T]) -> fmi2Status,
 ) -> fmi2Status {
     guard(c, func, allowed::GET, |inst: &mut Instance<M>| {
         // SAFETY: FMI 2.0: the importer passes arrays of the stated length, or NULL (checked).
         match (unsafe { slice(vr, nvr) }, unsafe { slice_mut(value, nvr) }) {
-            (Some(vrs), Some(out)) => read(inst, vrs, out),
+            (Some(vrs), Some(out)) => read(inst, func, vrs, out),
             _ => null_arg(inst, func, "vr or value"),
         }
     })
@@ -208,7 +208,7 @@ pub unsafe fn get_string<M: Model>(
             else {
                 return null_arg(inst, "fmi2GetString", "vr or value");
             };
-            match inst.get_string(vrs) {
+            match inst.get_string("fmi2GetString", vrs) {
                 Ok(ptrs) => {
                     out.copy_from_slice(&ptrs);
                     fmi2OK
@@ -229,12 +229,12 @@ pub unsafe fn set_values<M: Model, T>(
     vr: *const fmi2ValueReference,
     nvr: size_t,
     value: *const T,
-    write: impl FnOnce(&mut Instance<M>, &[u32], &[T]) -> fmi2Status,
+    write: impl FnOnce(&mut Instance<M>, &str, &[u32], &[T]) -> fmi2Status,
 ) -> fmi2Status {
     guard(c, func, allowed::SET, |inst: &mut Instance<M>| {
         // SAFETY: FMI 2.0: the importer passes arrays of the stated length, or NULL (checked).
         match (unsafe { slice(vr, nvr) }, unsafe { slice(value, nvr) }) {
-            (Some(vrs), Some(vals)) => write(inst, vrs, vals),
+            (Some(vrs), Some(vals)) => write(inst, func, vrs, vals),
             _ => null_arg(inst, func, "vr or value"),
         }
     })
@@ -258,9 +258,9 @@ pub unsafe fn set_boolean<M: Model>(
             vr,
             nvr,
             value,
-            |inst: &mut Instance<M>, vrs, vals: &[fmi2Boolean]| {
+            |inst: &mut Instance<M>, func, vrs, vals: &[fmi2Boolean]| {
                 let b: Vec<bool> = vals.iter().map(|&v| v != fmi2False).collect();
-                inst.set_boolean(vrs, &b)
+                inst.set_boolean(func, vrs, &b)
             },
         )
     }
@@ -296,7 +296,7 @@ pub unsafe fn set_string<M: Model>(
                     }
                 }
             }
-            inst.set_string(vrs, &strings)
+            inst.set_string("fmi2SetString", vrs, &strings)
         },
     )
 }
@@ -423,7 +423,8 @@ pub unsafe fn serialize_fmu_state<M: Model>(
         };
         if size != b.bytes.len() {
             inst.logger().error(&format!(
-                "{func}: size {size} differs from fmi2SerializedFMUstateSize {}",
+                "{func}: size {size} differs from {} {}",
+                inst.api().serialized_state_size(),
                 b.bytes.len()
             ));
             return fmi2Error;
@@ -492,7 +493,7 @@ pub unsafe fn directional_derivative<M: Model>(
             )
         };
         match args {
-            (Some(u), Some(k), Some(dk), Some(du)) => inst.directional_derivative(u, k, dk, du),
+            (Some(u), Some(k), Some(dk), Some(du)) => inst.directional_derivative(F, u, k, dk, du),
             _ => null_arg(inst, F, "vUnknown_ref, vKnown_ref, dvKnown or dvUnknown"),
         }
     })

@@ -35,6 +35,14 @@ impl Api {
             Api::Fmi3 => "fmi3DoStep",
         }
     }
+
+    /// The name of the function that gives a serialized FMU state's size.
+    pub fn serialized_state_size(self) -> &'static str {
+        match self {
+            Api::Fmi2 => "fmi2SerializedFMUstateSize",
+            Api::Fmi3 => "fmi3SerializedFMUStateSize",
+        }
+    }
 }
 
 /// One FMU instance: the tag, where it stands, and its model.
@@ -102,6 +110,11 @@ impl<M: Model> Instance<M> {
         &self.phase
     }
 
+    /// The standard whose functions this instance answers.
+    pub fn api(&self) -> Api {
+        self.api
+    }
+
     fn err(&self, msg: &str) -> fmi2Status {
         self.model.logger().error(msg);
         fmi2Error
@@ -163,39 +176,46 @@ impl<M: Model> Instance<M> {
         fmi2OK
     }
 
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
-        self.model.get_real(&self.phase, vrs, out)
+    // The getters, setters and the directional derivative of the model, told `func`, the C
+    // function the importer called (the name their messages start with).
+    pub fn get_real(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
+        self.model.get_real(&self.phase, func, vrs, out)
     }
-    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
-        self.model.get_integer(&self.phase, vrs, out)
+    pub fn get_integer(&mut self, func: &str, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
+        self.model.get_integer(&self.phase, func, vrs, out)
     }
-    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
-        self.model.get_boolean(&self.phase, vrs, out)
+    pub fn get_boolean(&mut self, func: &str, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
+        self.model.get_boolean(&self.phase, func, vrs, out)
     }
-    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<*const c_char>, fmi2Status> {
-        self.model.get_string(&self.phase, vrs)
+    pub fn get_string(
+        &mut self,
+        func: &str,
+        vrs: &[u32],
+    ) -> Result<Vec<*const c_char>, fmi2Status> {
+        self.model.get_string(&self.phase, func, vrs)
     }
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> fmi2Status {
-        self.model.set_real(&self.phase, vrs, values)
+    pub fn set_real(&mut self, func: &str, vrs: &[u32], values: &[f64]) -> fmi2Status {
+        self.model.set_real(&self.phase, func, vrs, values)
     }
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> fmi2Status {
-        self.model.set_integer(&self.phase, vrs, values)
+    pub fn set_integer(&mut self, func: &str, vrs: &[u32], values: &[i32]) -> fmi2Status {
+        self.model.set_integer(&self.phase, func, vrs, values)
     }
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> fmi2Status {
-        self.model.set_boolean(&self.phase, vrs, values)
+    pub fn set_boolean(&mut self, func: &str, vrs: &[u32], values: &[bool]) -> fmi2Status {
+        self.model.set_boolean(&self.phase, func, vrs, values)
     }
-    pub fn set_string(&mut self, vrs: &[u32], values: &[String]) -> fmi2Status {
-        self.model.set_string(&self.phase, vrs, values)
+    pub fn set_string(&mut self, func: &str, vrs: &[u32], values: &[String]) -> fmi2Status {
+        self.model.set_string(&self.phase, func, vrs, values)
     }
     pub fn directional_derivative(
         &mut self,
+        func: &str,
         unknowns: &[u32],
         knowns: &[u32],
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> fmi2Status {
         self.model
-            .directional_derivative(&self.phase, unknowns, knowns, dv_known, dv_unknown)
+            .directional_derivative(&self.phase, func, unknowns, knowns, dv_known, dv_unknown)
     }
 
     /// fmi2DoStep: the clock's checks, the model's step, then the time advanced to the step's

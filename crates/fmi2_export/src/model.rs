@@ -55,16 +55,23 @@ pub trait Model: Sized {
     /// fmi2Reset: every value back to its start value, as instantiated.
     fn reset(&mut self);
 
-    fn get_real(&mut self, at: &Phase, vrs: &[u32], out: &mut [f64]) -> fmi2Status;
-    fn get_integer(&mut self, at: &Phase, vrs: &[u32], out: &mut [i32]) -> fmi2Status;
+    // The getters and setters (and the directional derivative) are told `func`, the C function
+    // the importer called (fmi2GetReal, fmi3GetFloat64, ...): it starts their messages.
+    fn get_real(&mut self, at: &Phase, func: &str, vrs: &[u32], out: &mut [f64]) -> fmi2Status;
+    fn get_integer(&mut self, at: &Phase, func: &str, vrs: &[u32], out: &mut [i32]) -> fmi2Status;
     /// `out` takes fmi2Boolean values (fmi2True, fmi2False).
-    fn get_boolean(&mut self, at: &Phase, vrs: &[u32], out: &mut [i32]) -> fmi2Status;
+    fn get_boolean(&mut self, at: &Phase, func: &str, vrs: &[u32], out: &mut [i32]) -> fmi2Status;
     /// Pointers that stay valid until the next call on this instance.
-    fn get_string(&mut self, at: &Phase, vrs: &[u32]) -> Result<Vec<*const c_char>, fmi2Status>;
-    fn set_real(&mut self, at: &Phase, vrs: &[u32], values: &[f64]) -> fmi2Status;
-    fn set_integer(&mut self, at: &Phase, vrs: &[u32], values: &[i32]) -> fmi2Status;
-    fn set_boolean(&mut self, at: &Phase, vrs: &[u32], values: &[bool]) -> fmi2Status;
-    fn set_string(&mut self, at: &Phase, vrs: &[u32], values: &[String]) -> fmi2Status;
+    fn get_string(
+        &mut self,
+        at: &Phase,
+        func: &str,
+        vrs: &[u32],
+    ) -> Result<Vec<*const c_char>, fmi2Status>;
+    fn set_real(&mut self, at: &Phase, func: &str, vrs: &[u32], values: &[f64]) -> fmi2Status;
+    fn set_integer(&mut self, at: &Phase, func: &str, vrs: &[u32], values: &[i32]) -> fmi2Status;
+    fn set_boolean(&mut self, at: &Phase, func: &str, vrs: &[u32], values: &[bool]) -> fmi2Status;
+    fn set_string(&mut self, at: &Phase, func: &str, vrs: &[u32], values: &[String]) -> fmi2Status;
 
     /// One communication step from `t_c` by `h` s, the time checks already passed.
     fn do_step(&mut self, t_c: f64, h: f64) -> Result<(), StepError>;
@@ -83,15 +90,16 @@ pub trait Model: Sized {
     fn directional_derivative(
         &mut self,
         at: &Phase,
+        func: &str,
         unknowns: &[u32],
         knowns: &[u32],
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> fmi2Status {
         let _ = (at, unknowns, knowns, dv_known, dv_unknown);
-        self.logger().error(
-            "fmi2GetDirectionalDerivative is not provided (providesDirectionalDerivative = false)",
-        );
+        self.logger().error(&format!(
+            "{func} is not provided (providesDirectionalDerivative = false)"
+        ));
         fmi2Error
     }
 }

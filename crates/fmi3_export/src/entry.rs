@@ -191,10 +191,10 @@ pub unsafe fn get_float64<M: Fmi3Model>(
         };
         let refs = model_refs(&s);
         if refs.len() == s.len() {
-            return inst.get_real(&refs, out);
+            return inst.get_real(F, &refs, out);
         }
         let mut got = vec![0.0; refs.len()];
-        let status = inst.get_real(&refs, &mut got);
+        let status = inst.get_real(F, &refs, &mut got);
         if status > fmi2Status::fmi2Warning {
             return status;
         }
@@ -237,8 +237,8 @@ pub unsafe fn get_ints<M: Fmi3Model, T>(
         };
         let mut got = vec![0; refs.len()];
         let status = match kind {
-            Kind::Boolean => inst.get_boolean(&refs, &mut got),
-            _ => inst.get_integer(&refs, &mut got),
+            Kind::Boolean => inst.get_boolean(func, &refs, &mut got),
+            _ => inst.get_integer(func, &refs, &mut got),
         };
         if status <= fmi2Status::fmi2Warning {
             for (o, v) in out.iter_mut().zip(got) {
@@ -272,7 +272,7 @@ pub unsafe fn get_string<M: Fmi3Model>(
             Ok(s) => model_refs(&s),
             Err(e) => return e,
         };
-        match inst.get_string(&refs) {
+        match inst.get_string(F, &refs) {
             Ok(ptrs) => {
                 out.copy_from_slice(&ptrs);
                 fmi2Status::fmi2OK
@@ -297,7 +297,7 @@ pub unsafe fn set_values<M: Fmi3Model, T: Copy, U>(
     values: *const T,
     n_values: size_t,
     from: fn(T) -> U,
-    write: fn(&mut Instance<M>, &[u32], &[U]) -> fmi2Status,
+    write: fn(&mut Instance<M>, &str, &[u32], &[U]) -> fmi2Status,
 ) -> fmi3Status {
     guard3(c, func, allowed::SET, |inst: &mut Instance<M>| {
         // SAFETY: FMI 3.0: the importer passes arrays of the stated lengths, or NULL (checked).
@@ -311,7 +311,7 @@ pub unsafe fn set_values<M: Fmi3Model, T: Copy, U>(
             Err(e) => return e,
         };
         let vals: Vec<U> = vals.iter().map(|&v| from(v)).collect();
-        write(inst, &refs, &vals)
+        write(inst, func, &refs, &vals)
     })
 }
 
@@ -346,7 +346,7 @@ pub unsafe fn set_string<M: Fmi3Model>(
                 None => return null_arg(inst, F, "a string value (or not UTF-8)"),
             }
         }
-        inst.set_string(&refs, &strings)
+        inst.set_string(F, &refs, &strings)
     })
 }
 
@@ -452,12 +452,12 @@ pub unsafe fn derivative<M: Fmi3Model>(
             );
         }
         if !adjoint {
-            return inst.directional_derivative(&u, &k, seed, sens);
+            return inst.directional_derivative(func, &u, &k, seed, sens);
         }
         let mut column = vec![0.0; u.len()];
         let mut worst = fmi2Status::fmi2OK;
         for (j, kj) in k.iter().enumerate() {
-            let s = inst.directional_derivative(&u, &[*kj], &[1.0], &mut column);
+            let s = inst.directional_derivative(func, &u, &[*kj], &[1.0], &mut column);
             if s > fmi2Status::fmi2Warning {
                 return s;
             }

@@ -159,9 +159,9 @@ impl Model for Autopilot {
     fn reset(&mut self) {
         self.reals = vars::REAL_START.to_vec();
     }
-    fn get_real(&mut self, _at: &Phase, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
+    fn get_real(&mut self, _at: &Phase, func: &str, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
         if let Some(bad) = unknown_vr(vrs, REAL_VARS.len()) {
-            return self.err(&format!("fmi2GetReal: unknown value reference {bad}"));
+            return self.err(&format!("{func}: unknown value reference {bad}"));
         }
         let o = self.evaluate();
         self.reals[vr::DELTA_ELEVATOR] = o.elevator_rad;
@@ -171,30 +171,35 @@ impl Model for Autopilot {
         }
         fmi2OK
     }
-    fn get_integer(&mut self, _at: &Phase, vrs: &[u32], _out: &mut [i32]) -> fmi2Status {
-        self.no_such_type("fmi2GetInteger", vrs)
+    fn get_integer(&mut self, _: &Phase, func: &str, vrs: &[u32], _: &mut [i32]) -> fmi2Status {
+        self.no_such_type(func, vrs)
     }
-    fn get_boolean(&mut self, _at: &Phase, vrs: &[u32], _out: &mut [i32]) -> fmi2Status {
-        self.no_such_type("fmi2GetBoolean", vrs)
+    fn get_boolean(&mut self, _: &Phase, func: &str, vrs: &[u32], _: &mut [i32]) -> fmi2Status {
+        self.no_such_type(func, vrs)
     }
-    fn get_string(&mut self, _at: &Phase, vrs: &[u32]) -> Result<Vec<*const c_char>, fmi2Status> {
-        match self.no_such_type("fmi2GetString", vrs) {
+    fn get_string(
+        &mut self,
+        _at: &Phase,
+        func: &str,
+        vrs: &[u32],
+    ) -> Result<Vec<*const c_char>, fmi2Status> {
+        match self.no_such_type(func, vrs) {
             fmi2OK => Ok(Vec::new()),
             s => Err(s),
         }
     }
     /// Every reference and value is checked before any is written.
-    fn set_real(&mut self, at: &Phase, vrs: &[u32], vals: &[f64]) -> fmi2Status {
+    fn set_real(&mut self, at: &Phase, func: &str, vrs: &[u32], vals: &[f64]) -> fmi2Status {
         if let Some(bad) = unknown_vr(vrs, REAL_VARS.len()) {
-            return self.err(&format!("fmi2SetReal: unknown value reference {bad}"));
+            return self.err(&format!("{func}: unknown value reference {bad}"));
         }
         for (&v, x) in vrs.iter().zip(vals) {
             let info = &REAL_VARS[v as usize];
             if let Err(why) = settable(info, at.mode) {
-                return self.err(&format!("fmi2SetReal: cannot set {:?} ({why})", info.name));
+                return self.err(&format!("{func}: cannot set {:?} ({why})", info.name));
             }
             if !x.is_finite() {
-                return self.err(&format!("fmi2SetReal: {} = {x} is not finite", info.name));
+                return self.err(&format!("{func}: {} = {x} is not finite", info.name));
             }
         }
         for (&v, &x) in vrs.iter().zip(vals) {
@@ -202,14 +207,14 @@ impl Model for Autopilot {
         }
         fmi2OK
     }
-    fn set_integer(&mut self, _at: &Phase, vrs: &[u32], _values: &[i32]) -> fmi2Status {
-        self.no_such_type("fmi2SetInteger", vrs)
+    fn set_integer(&mut self, _: &Phase, func: &str, vrs: &[u32], _: &[i32]) -> fmi2Status {
+        self.no_such_type(func, vrs)
     }
-    fn set_boolean(&mut self, _at: &Phase, vrs: &[u32], _values: &[bool]) -> fmi2Status {
-        self.no_such_type("fmi2SetBoolean", vrs)
+    fn set_boolean(&mut self, _: &Phase, func: &str, vrs: &[u32], _: &[bool]) -> fmi2Status {
+        self.no_such_type(func, vrs)
     }
-    fn set_string(&mut self, _at: &Phase, vrs: &[u32], _values: &[String]) -> fmi2Status {
-        self.no_such_type("fmi2SetString", vrs)
+    fn set_string(&mut self, _: &Phase, func: &str, vrs: &[u32], _: &[String]) -> fmi2Status {
+        self.no_such_type(func, vrs)
     }
     fn save_state(&self, at: &Phase) -> Result<Vec<u8>, String> {
         Ok(self.save(at))

@@ -60,7 +60,7 @@ fn outputs(i: &mut Instance<Autopilot>) -> [f64; 4] {
         vr::ALTITUDE_ERROR_INTEGRAL,
     ]
     .map(|v| v as u32);
-    assert_eq!(i.get_real(&vrs, &mut y), fmi2OK);
+    assert_eq!(i.get_real("fmi2GetReal", &vrs, &mut y), fmi2OK);
     y
 }
 
@@ -76,7 +76,11 @@ fn analytic_zero_increments_at_reference() {
 fn analytic_integrator_over_a_step() {
     let mut i = instance();
     assert_eq!(
-        i.set_real(&[vr::COMMAND_DELTA_ALTITUDE as u32], &[30.48]),
+        i.set_real(
+            "fmi2SetReal",
+            &[vr::COMMAND_DELTA_ALTITUDE as u32],
+            &[30.48]
+        ),
         fmi2OK
     );
     let before = outputs(&mut i);
@@ -93,7 +97,11 @@ fn analytic_integrator_over_a_step() {
 #[test]
 fn repeat_state_round_trip() {
     let mut i = instance();
-    i.set_real(&[vr::VELOCITY as u32], &[REAL_START[vr::VELOCITY] - 1.0]);
+    i.set_real(
+        "fmi2SetReal",
+        &[vr::VELOCITY as u32],
+        &[REAL_START[vr::VELOCITY] - 1.0],
+    );
     i.do_step(0.0, 0.1);
     let saved = i.save_state().unwrap();
     let at_save = outputs(&mut i);
@@ -110,11 +118,23 @@ fn repeat_state_round_trip() {
 #[test]
 fn contract_set_rules() {
     let mut i = instance();
-    assert_eq!(i.set_real(&[vr::REFERENCE_ALPHA as u32], &[0.0]), fmi2Error);
-    assert_eq!(i.set_real(&[vr::DELTA_ELEVATOR as u32], &[0.0]), fmi2Error);
-    assert_eq!(i.set_real(&[vr::SAS_K_Q as u32], &[2.0]), fmi2OK);
-    assert_eq!(i.set_real(&[vr::ALPHA as u32], &[f64::NAN]), fmi2Error);
-    assert_eq!(i.set_real(&[99], &[0.0]), fmi2Error);
+    assert_eq!(
+        i.set_real("fmi2SetReal", &[vr::REFERENCE_ALPHA as u32], &[0.0]),
+        fmi2Error
+    );
+    assert_eq!(
+        i.set_real("fmi2SetReal", &[vr::DELTA_ELEVATOR as u32], &[0.0]),
+        fmi2Error
+    );
+    assert_eq!(
+        i.set_real("fmi2SetReal", &[vr::SAS_K_Q as u32], &[2.0]),
+        fmi2OK
+    );
+    assert_eq!(
+        i.set_real("fmi2SetReal", &[vr::ALPHA as u32], &[f64::NAN]),
+        fmi2Error
+    );
+    assert_eq!(i.set_real("fmi2SetReal", &[99], &[0.0]), fmi2Error);
 }
 
 /// The exported C functions (fmi2_export::export_fmi2!) on this FMU: argument checks, the
