@@ -9,6 +9,7 @@ mod support;
 use std::ffi::CString;
 use support::fmu::{self, Fmu, H};
 use support::fmu3::{self, vr3, Fmu3};
+use support::state_mutation::repair_checksum;
 use HypersonicVehicle::fmi3;
 
 const OK: i32 = 0;
@@ -30,6 +31,25 @@ fn outputs3() -> (Vec<u32>, usize, Vec<u32>) {
     }
     let n = vrs2.len();
     (vrs3, n, vrs2)
+}
+
+/// A new FMU state of `f` and its serialized bytes.
+fn saved_state(f: &Fmu3) -> (*mut std::ffi::c_void, Vec<u8>) {
+    let mut st = std::ptr::null_mut();
+    let mut size = 0usize;
+    // SAFETY: a live instance; out pointers valid.
+    unsafe {
+        assert_eq!(fmi3::fmi3GetFMUState(f.c, &mut st) as i32, OK);
+        assert_eq!(
+            fmi3::fmi3SerializedFMUStateSize(f.c, st, &mut size) as i32,
+            OK
+        );
+    }
+    let mut bytes = vec![0u8; size];
+    // SAFETY: `bytes` has `size` bytes.
+    let s = unsafe { fmi3::fmi3SerializeFMUState(f.c, st, bytes.as_mut_ptr(), size) } as i32;
+    assert_eq!(s, OK);
+    (st, bytes)
 }
 
 /// FMI 3.0 sections 4.1.3 (early return) and 4.2.1 (Step Mode): fmi3DoStep never returns early, reports the time it
@@ -248,26 +268,12 @@ fn ref_fmi3_serialized_state_replays_bit_for_bit() {
     for _ in 0..20 {
         f.step(H);
     }
-    let mut st = std::ptr::null_mut();
-    let mut size = 0usize;
-    // SAFETY: a live instance; out pointers valid.
-    unsafe {
-        assert_eq!(fmi3::fmi3GetFMUState(f.c, &mut st) as i32, OK);
-        assert_eq!(
-            fmi3::fmi3SerializedFMUStateSize(f.c, st, &mut size) as i32,
-            OK
-        );
-    }
-    let mut bytes = vec![0u8; size];
+    let (mut st, bytes) = saved_state(&f);
     let mut back = std::ptr::null_mut();
-    // SAFETY: as above; `bytes` has `size` bytes.
+    // SAFETY: a live instance; `bytes` has its length; out pointer valid.
     unsafe {
         assert_eq!(
-            fmi3::fmi3SerializeFMUState(f.c, st, bytes.as_mut_ptr(), size) as i32,
-            OK
-        );
-        assert_eq!(
-            fmi3::fmi3DeserializeFMUState(f.c, bytes.as_ptr(), size, &mut back) as i32,
+            fmi3::fmi3DeserializeFMUState(f.c, bytes.as_ptr(), bytes.len(), &mut back) as i32,
             OK
         );
     }
@@ -293,4 +299,44 @@ fn ref_fmi3_serialized_state_replays_bit_for_bit() {
         assert_eq!(fmi3::fmi3FreeFMUState(f.c, &mut back) as i32, OK);
     }
     assert!(st.is_null() && back.is_null());
+}
+
+/// Found by the FMI 3.0 fuzzer (seed 3, 150 801 calls): a serialized state whose time field was
+/// replaced by NaN, checksum repaired, restored, and `time` then read NaN with fmi3OK. A
+/// restored clock is now checked as a clock of fmi3EnterInitializationMode (policy's
+/// `Clock::restored`): a non-finite time, or one before the start, is refused, and the
+/// instance keeps its own state and time.
+#[test]
+fn regress_fuzz_fmi3_state_with_a_bad_time_is_refused() {
+    let mut f = Fmu3::instantiate("clock").expect("instantiated");
+    assert_eq!(f.initialize(0.0), OK);
+    for _ in 0..3 {
+        assert_eq!(f.step(H).0, OK);
+    }
+    let (mut st, bytes) = saved_state(&f);
+    // SAFETY: a state of this instance, freed once.
+    assert_eq!(unsafe { fmi3::fmi3FreeFMUState(f.c, &mut st) } as i32, OK);
+    // The layout of src/fmi2/state_io.rs inside the envelope: mode, start, stop, time.
+    let glen = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
+    let time_at = 16 + glen + 8 + 24;
+    let saved_time = f64::from_le_bytes(bytes[time_at..time_at + 8].try_into().unwrap());
+    assert_eq!(saved_time, f.t, "the field patched is the time");
+    for bad in [f64::NAN, f64::INFINITY, -1.0] {
+        let mut b = bytes.clone();
+        b[time_at..time_at + 8].copy_from_slice(&bad.to_le_bytes());
+        repair_checksum(&mut b);
+        let mut q = std::ptr::null_mut();
+        // SAFETY: `b` has its length; out pointer valid; the state is freed once.
+        let (de, set) = unsafe {
+            let de = fmi3::fmi3DeserializeFMUState(f.c, b.as_ptr(), b.len(), &mut q) as i32;
+            let set = fmi3::fmi3SetFMUState(f.c, q) as i32;
+            fmi3::fmi3FreeFMUState(f.c, &mut q);
+            (de, set)
+        };
+        assert_eq!((de, set), (OK, ERROR), "time {bad}: {}", f.log_text());
+        assert!(f.log_text().contains("not finite"), "{}", f.log_text());
+        let (s, t) = f.get(&[vr3("time")], 1);
+        assert_eq!((s, t[0]), (OK, f.t), "the instance keeps its time");
+    }
+    assert_eq!(f.step(H).0, OK, "and steps on");
 }

@@ -27,6 +27,7 @@
 mod support;
 
 use support::rng::Rng;
+use support::state_mutation::{repair_checksum, saved_mode_bits, NASTY};
 
 use std::ffi::{c_char, CStr, CString};
 use support::fmu::{self, Fmu, CAPTURES_LOG, DISCARD, ERROR, OK};
@@ -156,24 +157,6 @@ const WEIGHTS: [(Call, u32); 31] = [
     (GetStringStatus, 20),
 ];
 
-/// Reals a hostile host might pass.
-const NASTY: [f64; 14] = [
-    f64::NAN,
-    f64::INFINITY,
-    f64::NEG_INFINITY,
-    f64::MAX,
-    -f64::MAX,
-    1e300,
-    -1e300,
-    0.0,
-    -0.0,
-    f64::MIN_POSITIVE,
-    5e-324,
-    -1.0,
-    1e-3,
-    1e6,
-];
-
 #[path = "fuzz/fuzzer.rs"]
 mod fuzzer;
 use fuzzer::Fuzzer;
@@ -187,12 +170,9 @@ fn count(ty: &str) -> u32 {
         .unwrap_or(0)
 }
 
-/// The mode byte of a serialized state (layout: src/fmi2/state_io.rs and Instance::save_state).
+/// The mode a serialized state was saved in.
 fn blob_mode(bytes: &[u8]) -> Option<Mode> {
-    let glen = u32::from_le_bytes(bytes.get(12..16)?.try_into().ok()?) as usize;
-    let at = 16 + glen + 8;
-    let m = u64::from_le_bytes(bytes.get(at..at + 8)?.try_into().ok()?);
-    Some(match m {
+    Some(match saved_mode_bits(bytes)? {
         1 => Instantiated,
         2 => Init,
         4 => StepComplete,
@@ -201,16 +181,6 @@ fn blob_mode(bytes: &[u8]) -> Option<Mode> {
         128 => Error,
         _ => return None,
     })
-}
-
-/// Makes a mutated blob pass the envelope check: its last 8 bytes the FNV-1a checksum of the
-/// rest (`fmi2_export::envelope`'s, the one definition).
-fn repair_checksum(b: &mut [u8]) {
-    if b.len() >= 8 {
-        let n = b.len() - 8;
-        let sum = fmi2_export::envelope::fnv1a64(&b[..n]);
-        b[n..].copy_from_slice(&sum.to_le_bytes());
-    }
 }
 
 fn env_or<T: std::str::FromStr>(name: &str, default: T) -> T {

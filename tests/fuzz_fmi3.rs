@@ -2,16 +2,21 @@
 //! generator drives random sequences of the FMI 3.0 Co-Simulation functions over a pool of
 //! instances: calls in wrong orders; NaN, infinite and negative times and steps; value-reference
 //! arrays with unknown references, arrays, `time`, wrong value counts and NULL; the functions of
-//! the capabilities this FMU does not have; FMU states saved, serialized, bit-flipped and
-//! restored.
+//! the capabilities this FMU does not have; FMU states saved, serialized, mutated (bit flips,
+//! truncation, appended bytes, splices, nasty words, with and without a repaired checksum: the
+//! FMI 2.0 fuzzer's mutations, `support::state_mutation`) and restored.
 //!
 //! Invariants checked after every call (`ref_fmi3_*`: FMI 3.0, section 4.2, the Co-Simulation
 //! state machine without Event Mode):
 //! - no crash, and no panic reaching the boundary (fmi3Fatal is never returned);
-//! - every non-OK status comes with a logged message;
+//! - every non-OK status comes with a logged message, and no message names an FMI 2.0 function;
 //! - a call is refused as an illegal call sequence exactly when the state machine forbids it in
-//!   the instance's state (a refused call changes no state);
-//! - every Float64 read with fmi3OK is finite.
+//!   the instance's state (a refused call changes no state; a restored mutated state puts the
+//!   instance in the mode it holds);
+//! - every Float64 read with fmi3OK is finite (`time` included);
+//! - a serialized state the FMU wrote deserializes and restores; a mutated one is refused or
+//!   restores a state whose reads are finite. As in the FMI 2.0 fuzzer, a restored mutated state
+//!   is not stepped (tests/fuzz/states.rs says why) until a reset or a valid state.
 //!
 //! `cargo test --test fuzz_fmi3` runs [`DEFAULT_CALLS`] calls for each of [`DEFAULT_SEEDS`];
 //! `HV_FUZZ_CALLS`, `HV_FUZZ_SEEDS` change them (scripts/test_memcheck.sh replays a few under
@@ -20,6 +25,7 @@
 mod support;
 
 use support::rng::Rng;
+use support::state_mutation::{mutate, saved_mode_bits};
 
 use std::ffi::CString;
 use support::fmu3::{vr3, Fmu3};
@@ -41,6 +47,8 @@ enum St {
     /// Step Mode after a step that stopped the model (terminateSimulation): no further step.
     Stopped,
     Terminated,
+    /// The error state a restored mutated state may hold: getters, terminate, reset, states.
+    Failed,
 }
 
 use St::*;
@@ -51,8 +59,8 @@ fn legal(call: &str, s: St) -> bool {
         "enter_init" => s == Instantiated,
         "exit_init" => s == Init,
         "do_step" => s == Step,
-        "terminate" => matches!(s, Step | Stopped),
-        "get" | "directional" => matches!(s, Init | Step | Stopped | Terminated),
+        "terminate" => matches!(s, Step | Stopped | Failed),
+        "get" | "directional" => matches!(s, Init | Step | Stopped | Terminated | Failed),
         "set" => matches!(s, Instantiated | Init | Step),
         _ => true, // reset, FMU states, logging, the answers of missing capabilities
     }
@@ -86,11 +94,41 @@ fn some_vrs(r: &mut Rng) -> (Vec<u32>, usize) {
     (vrs, (values as i64 + off).max(0) as usize)
 }
 
-fn fuzz(seed: u64, calls: u64) {
+/// The state of the machine a serialized state holds (`fmi2_export::machine::Mode`'s bits).
+fn saved_state(bytes: &[u8]) -> Option<St> {
+    Some(match saved_mode_bits(bytes)? {
+        1 => Instantiated,
+        2 => Init,
+        4 => Step,
+        16 => Stopped,
+        64 => Terminated,
+        128 => Failed,
+        _ => return None,
+    })
+}
+
+/// Serialized states the instance wrote: the bytes, the state of the machine and the time.
+type Blobs = Vec<(Vec<u8>, St, f64)>;
+
+/// What a run did with serialized states: mutated ones deserialized, refused (by the envelope
+/// or the contents) and restored.
+#[derive(Debug, Default)]
+struct Tally {
+    mutated: u64,
+    mutated_refused: u64,
+    mutated_restored: u64,
+    valid_restored: u64,
+}
+
+fn fuzz(seed: u64, calls: u64) -> Tally {
     let mut r = Rng(seed);
     let mut f = Fmu3::instantiate("fuzz").expect("instantiated");
     let mut st = Instantiated;
     let mut states: Vec<(*mut std::ffi::c_void, St, f64)> = Vec::new();
+    let mut blobs: Blobs = Vec::new();
+    let mut tally = Tally::default();
+    // Holds a restored mutated state: not stepped until reset or a valid state restored.
+    let mut tainted = false;
     for i in 0..calls {
         let logged_before = f.log.lock().unwrap().len();
         let st_prev = st;
@@ -110,6 +148,11 @@ fn fuzz(seed: u64, calls: u64) {
             "state",
             "logging",
         ]);
+        let call = if call == "do_step" && tainted {
+            "get"
+        } else {
+            call
+        };
         let s: i32 = match call {
             "enter_init" => {
                 let start = r.pick(&[0.0, 0.0, 1.0, f64::NAN, -5.0]);
@@ -177,6 +220,7 @@ fn fuzz(seed: u64, calls: u64) {
                 if s == OK {
                     st = Instantiated;
                     f.t = 0.0;
+                    tainted = false;
                 }
                 s
             }
@@ -186,7 +230,7 @@ fn fuzz(seed: u64, calls: u64) {
                 if s == OK {
                     assert!(
                         y.iter().all(|v| v.is_finite()),
-                        "seed {seed} call {i}: {y:?}"
+                        "seed {seed} call {i}: {vrs:?} read {y:?} in {st:?}"
                     );
                 }
                 s
@@ -231,49 +275,15 @@ fn fuzz(seed: u64, calls: u64) {
                 }
             }
             "state" => {
-                if states.len() < 4 && r.below(2) == 0 {
-                    let mut p = std::ptr::null_mut();
-                    // SAFETY: a live instance; out pointer valid.
-                    let s = unsafe { fmi3::fmi3GetFMUState(f.c, &mut p) } as i32;
-                    if s == OK {
-                        states.push((p, st, f.t));
-                    }
-                    s
-                } else if let Some(k) = (!states.is_empty()).then(|| r.below(states.len())) {
-                    let (p, saved, t) = states[k];
-                    let mut size = 0;
-                    // SAFETY: a live instance and a state of it.
-                    unsafe { fmi3::fmi3SerializedFMUStateSize(f.c, p, &mut size) };
-                    let mut bytes = vec![0u8; size];
-                    // SAFETY: `bytes` has `size` bytes.
-                    unsafe { fmi3::fmi3SerializeFMUState(f.c, p, bytes.as_mut_ptr(), size) };
-                    let flip = r.below(3) == 0 && size > 0;
-                    if flip {
-                        let at = r.below(size);
-                        bytes[at] ^= 1 << r.below(8);
-                    }
-                    let mut q = std::ptr::null_mut();
-                    // SAFETY: as above; out pointer valid.
-                    let s =
-                        unsafe { fmi3::fmi3DeserializeFMUState(f.c, bytes.as_ptr(), size, &mut q) }
-                            as i32;
-                    if s == OK {
-                        // SAFETY: a state of this FMU.
-                        let s2 = unsafe { fmi3::fmi3SetFMUState(f.c, q) } as i32;
-                        if s2 == OK {
-                            st = saved;
-                            f.t = t;
-                        }
-                        // SAFETY: freed once.
-                        unsafe { fmi3::fmi3FreeFMUState(f.c, &mut q) };
-                        assert_ne!(s2, FATAL);
-                    } else {
-                        assert!(flip, "seed {seed} call {i}: an unmutated state refused");
-                    }
-                    s
-                } else {
-                    OK
+                // SAFETY: a live instance; the states are this instance's.
+                let (s, restored) =
+                    unsafe { fuzz_state(&mut r, &f, &mut states, &mut blobs, st, &mut tally) };
+                if let Some((to, t, valid)) = restored {
+                    st = to;
+                    f.t = t;
+                    tainted = !valid;
                 }
+                s
             }
             _ => {
                 let cat = CString::new(r.pick(&["logEvents", "logAll", "noSuchCategory"])).unwrap();
@@ -293,6 +303,12 @@ fn fuzz(seed: u64, calls: u64) {
         let illegal = log[logged_before..]
             .iter()
             .any(|(_, m)| m.contains("illegal call sequence"));
+        if let Some((_, m)) = log[logged_before..]
+            .iter()
+            .find(|(_, m)| m.contains("fmi2"))
+        {
+            panic!("seed {seed} call {i} ({call}): an FMI 3.0 message names FMI 2.0: {m}");
+        }
         let kind = match call {
             "state" | "missing" | "logging" | "reset" => "other",
             k => k,
@@ -310,6 +326,93 @@ fn fuzz(seed: u64, calls: u64) {
         // SAFETY: states of this instance, freed once.
         unsafe { fmi3::fmi3FreeFMUState(f.c, &mut p) };
     }
+    tally
+}
+
+/// One FMU-state call: save a state, serialize one into the pool of blobs, or deserialize and
+/// restore a blob of the pool as written or mutated. Returns the status and, when a state was
+/// restored, the machine's state, the time, and whether the state was one the FMU wrote.
+///
+/// # Safety
+/// `f` is live; `states` hold states of it.
+unsafe fn fuzz_state(
+    r: &mut Rng,
+    f: &Fmu3,
+    states: &mut Vec<(*mut std::ffi::c_void, St, f64)>,
+    blobs: &mut Blobs,
+    st: St,
+    tally: &mut Tally,
+) -> (i32, Option<(St, f64, bool)>) {
+    match r.below(3) {
+        0 if states.len() < 4 => {
+            let mut p = std::ptr::null_mut();
+            // SAFETY: a live instance; out pointer valid.
+            let s = unsafe { fmi3::fmi3GetFMUState(f.c, &mut p) } as i32;
+            if s == OK {
+                states.push((p, st, f.t));
+            }
+            (s, None)
+        }
+        0 | 1 if !states.is_empty() => {
+            let (p, saved, t) = states[r.below(states.len())];
+            let mut size = 0;
+            // SAFETY: a live instance and a state of it.
+            let s = unsafe { fmi3::fmi3SerializedFMUStateSize(f.c, p, &mut size) } as i32;
+            assert_eq!(s, OK, "the size of a state of this FMU");
+            let mut bytes = vec![0u8; size];
+            // SAFETY: `bytes` has `size` bytes.
+            let s = unsafe { fmi3::fmi3SerializeFMUState(f.c, p, bytes.as_mut_ptr(), size) } as i32;
+            assert_eq!(s, OK, "a state of this FMU serializes");
+            if blobs.len() < 8 {
+                blobs.push((bytes, saved, t));
+            } else {
+                blobs[r.below(8)] = (bytes, saved, t);
+            }
+            (s, None)
+        }
+        _ if !blobs.is_empty() => {
+            let valid = r.below(4) == 0;
+            let (bytes, saved, t) = if valid {
+                blobs[r.below(blobs.len())].clone()
+            } else {
+                let pool: Vec<&[u8]> = blobs.iter().map(|b| b.0.as_slice()).collect();
+                (mutate(r, &pool), Failed, f64::NAN)
+            };
+            tally.mutated += u64::from(!valid);
+            let mut q = std::ptr::null_mut();
+            // SAFETY: `bytes` has its length; out pointer valid.
+            let s =
+                unsafe { fmi3::fmi3DeserializeFMUState(f.c, bytes.as_ptr(), bytes.len(), &mut q) }
+                    as i32;
+            if s != OK {
+                assert!(!valid, "a state of this FMU refused: {}", f.log_text());
+                tally.mutated_refused += 1;
+                return (s, None);
+            }
+            // SAFETY: a state of this FMU.
+            let s = unsafe { fmi3::fmi3SetFMUState(f.c, q) } as i32;
+            // SAFETY: freed once.
+            unsafe { fmi3::fmi3FreeFMUState(f.c, &mut q) };
+            if s != OK {
+                assert!(!valid, "a state of this FMU not restored: {}", f.log_text());
+                tally.mutated_refused += 1;
+                return (s, None);
+            }
+            if valid {
+                tally.valid_restored += 1;
+                return (s, Some((saved, t, true)));
+            }
+            tally.mutated_restored += 1;
+            let to = saved_state(&bytes).expect("a restored state holds a known mode");
+            // The time the restored state holds, where it can be read.
+            let t = match legal("get", to).then(|| f.get(&[vr3("time")], 1)) {
+                Some((OK, time)) => time[0],
+                _ => 0.0,
+            };
+            (s, Some((to, t, false)))
+        }
+        _ => (OK, None),
+    }
 }
 
 fn env_or<T: std::str::FromStr>(key: &str, default: T) -> T {
@@ -320,8 +423,9 @@ fn env_or<T: std::str::FromStr>(key: &str, default: T) -> T {
 }
 
 /// FMI 3.0 section 4.2: random call sequences keep the invariants of the module (no fatal status,
-/// a message with every non-OK status, illegal calls refused exactly as the state machine says,
-/// finite Float64 reads).
+/// a message with every non-OK status and no FMI 2.0 name in it, illegal calls refused exactly as
+/// the state machine says, finite Float64 reads, the FMU's own states restored, mutated ones
+/// refused or restored with finite reads).
 #[test]
 fn ref_fmi3_fuzzed_call_sequences_keep_the_invariants() {
     let calls = env_or("HV_FUZZ_CALLS", DEFAULT_CALLS);
@@ -329,7 +433,19 @@ fn ref_fmi3_fuzzed_call_sequences_keep_the_invariants() {
         .ok()
         .map(|s| s.split(',').filter_map(|x| x.trim().parse().ok()).collect())
         .unwrap_or_else(|| DEFAULT_SEEDS.to_vec());
+    let mut all = Tally::default();
     for seed in seeds {
-        fuzz(seed, calls);
+        let t = fuzz(seed, calls);
+        eprintln!("seed {seed}: {t:?}");
+        all.mutated += t.mutated;
+        all.mutated_refused += t.mutated_refused;
+        all.mutated_restored += t.mutated_restored;
+        all.valid_restored += t.valid_restored;
     }
+    // The run did what the invariants are about: valid states restored, mutated ones both
+    // refused and (checksum repaired, contents plausible) restored.
+    assert!(
+        all.valid_restored > 0 && all.mutated_refused > 0 && all.mutated_restored > 0,
+        "{all:?}"
+    );
 }

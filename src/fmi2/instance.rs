@@ -290,6 +290,7 @@ impl Vehicle {
         ];
         let (f, sim_fields) = state_io::decode(bytes, vars::GUID, counts)?;
         let mode = restorable_mode(f.mode)?;
+        let clock = Clock::restored(f.start_time, Some(f.stop_time), f.time, f.flags & 1 != 0)?;
         if let Some(name) = Self::non_finite_real(&f.reals) {
             return Err(format!("{name} is not finite"));
         }
@@ -336,12 +337,6 @@ impl Vehicle {
         self.changed_inputs = f.flags >> FLAG_CHANGED_INPUTS_SHIFT;
         self.values = values;
         self.sim = sim;
-        let clock = Clock {
-            start: f.start_time,
-            stop: f.stop_time.is_finite().then_some(f.stop_time),
-            time: f.time,
-            terminated: f.flags & 1 != 0,
-        };
         Ok(Phase { mode, clock })
     }
 }

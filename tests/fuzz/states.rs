@@ -2,6 +2,7 @@
 //! states mutated (bit flips, truncation, splices, with and without a repaired checksum).
 
 use super::{Fuzzer, State};
+use crate::support::state_mutation;
 use crate::*;
 
 impl Fuzzer {
@@ -80,42 +81,12 @@ impl Fuzzer {
         s
     }
 
-    /// A mutated copy of a valid blob.
+    /// A mutated copy of a valid blob (`support::state_mutation`, shared with the FMI 3.0
+    /// fuzzer).
     pub(super) fn mutate(&mut self) -> Vec<u8> {
-        let mut b = self.blobs[self.rng.below(self.blobs.len())].0.clone();
         self.tally.states_mutated += 1;
-        match self.rng.below(6) {
-            0 => {
-                for _ in 0..=self.rng.below(4) {
-                    let i = self.rng.below(b.len());
-                    b[i] ^= 1 << self.rng.below(8);
-                }
-            }
-            1 => b.truncate(self.rng.below(b.len())),
-            2 => b.extend((0..self.rng.below(64)).map(|_| self.rng.next() as u8)),
-            3 => {
-                // Splice: the head of one blob, the tail of another.
-                let other = self.blobs[self.rng.below(self.blobs.len())].0.clone();
-                let cut = self.rng.below(b.len().min(other.len()));
-                b.truncate(cut);
-                b.extend_from_slice(&other[cut..]);
-            }
-            4 => {
-                // One 8-byte word replaced by a nasty f64 (a value or a length field).
-                let i = self.rng.below(b.len().saturating_sub(8).max(1));
-                let v = self.rng.pick(&NASTY).to_bits().to_le_bytes();
-                let end = (i + 8).min(b.len());
-                b[i..end].copy_from_slice(&v[..end - i]);
-            }
-            _ => {
-                let i = self.rng.below(b.len());
-                b[i] = self.rng.next() as u8;
-            }
-        }
-        if self.rng.chance(70) {
-            repair_checksum(&mut b);
-        }
-        b
+        let pool: Vec<&[u8]> = self.blobs.iter().map(|b| b.0.as_slice()).collect();
+        state_mutation::mutate(&mut self.rng, &pool)
     }
 
     pub(super) unsafe fn deserialize(&mut self, c: fmi2::fmi2Component) -> i32 {

@@ -3,3 +3,4 @@ pub mod fmu;
 pub mod fmu3;
 pub mod published;
 pub mod rng;
+pub mod state_mutation;

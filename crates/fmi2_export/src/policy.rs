@@ -66,6 +66,33 @@ impl Clock {
         Ok(())
     }
 
+    /// The clock a restored FMU state holds, checked as a clock of [`Clock::setup`] and steps
+    /// can be: a finite start, a finite time not before it, a stop time (an infinite one is
+    /// none) not before the start. A serialized state that fails is refused, so the FMU's time
+    /// (FMI 3.0's `time`, fmi2LastSuccessfulTime) is never NaN.
+    pub fn restored(
+        start: f64,
+        stop: Option<f64>,
+        time: f64,
+        terminated: bool,
+    ) -> Result<Clock, String> {
+        if !(start.is_finite() && time.is_finite() && time >= start) {
+            return Err(format!(
+                "the time {time} s or the start time {start} s is not finite, or the time is \
+                 before the start"
+            ));
+        }
+        if stop.is_some_and(|s| s.is_nan() || s < start) {
+            return Err(format!("stopTime {stop:?} before startTime {start}"));
+        }
+        Ok(Clock {
+            start,
+            stop: stop.filter(|s| s.is_finite()),
+            time,
+            terminated,
+        })
+    }
+
     /// The tolerance of the time checks at the FMU's time, s.
     fn tolerance(&self) -> f64 {
         TIME_MATCH_REL_TOL * self.time.abs().max(1.0)

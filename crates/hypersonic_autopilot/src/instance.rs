@@ -122,13 +122,11 @@ impl Autopilot {
                 REAL_VARS.len()
             ));
         }
+        if let Some(v) = reals.iter().position(|x| !x.is_finite()) {
+            return Err(format!("{} is not finite", REAL_VARS[v].name));
+        }
+        let clock = Clock::restored(time, (!stop.is_nan()).then_some(stop), time, false)?;
         self.reals = reals;
-        let clock = Clock {
-            start: time,
-            stop: (!stop.is_nan()).then_some(stop),
-            time,
-            terminated: false,
-        };
         Ok(Phase { mode, clock })
     }
 }
