@@ -34,7 +34,7 @@ def frange(text: str) -> list[float]:
         ) from None
 
 
-def common(p) -> None:
+def common(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--fmu", default=str(ROOT / "dist" / "HypersonicVehicle.fmu"), help="the packaged FMU (shipped to every worker)"
     )
@@ -56,7 +56,7 @@ def common(p) -> None:
     p.add_argument("--out", default=str(ROOT / "out" / "sweep"), help="output folder")
 
 
-def parser():
+def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="python -m sweep", description=__doc__)
     sub = ap.add_subparsers(dest="study", required=True)
     e = sub.add_parser("envelope", help="trim maps over Mach x altitude")

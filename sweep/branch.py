@@ -15,13 +15,15 @@ cruise, so that a long soak does not run out of fuel (the tanks last about 35 mi
 
 import time
 from dataclasses import dataclass
+from typing import Literal, overload
 
 import numpy as np
+import numpy.typing as npt
 
 from .flight import fly
-from .fmu import RunFailed, handle
+from .fmu import FmuRef, Instance, RunFailed, Value, handle
 from .montecarlo import STEP_S, fmu_seed
-from .rows import failed_row, ok_row
+from .rows import Row, failed_row, ok_row
 
 FT = 0.3048
 SOAK_STEP_S = 1.0  # communication step of the soak (the FMU sub-steps at integrator_step inside)
@@ -40,17 +42,17 @@ class BranchSpec:
     from_zero: bool  # a control run: soak and branch from t = 0 in one instance
 
 
-def base_params(spec):
+def base_params(spec: BranchSpec) -> dict[str, Value]:
     return {"trim_mach": spec.mach, "trim_altitude": spec.altitude_ft * FT, "constant_mass": True}
 
 
-def soak(inst, soak_s) -> None:
+def soak(inst: Instance, soak_s: float) -> None:
     """Flies the saved point's soak (no gust, no command) at SOAK_STEP_S steps."""
     for _ in range(int(round(soak_s / SOAK_STEP_S))):
         inst.step(SOAK_STEP_S)
 
 
-def run_base(ref, spec):
+def run_base(ref: FmuRef, spec: BranchSpec) -> tuple[bytes, float, float]:
     """The saved point: (serialized state bytes, soak wall time s, time at the saved point)."""
     h = handle(ref)
     t0 = time.perf_counter()
@@ -60,13 +62,33 @@ def run_base(ref, spec):
         return state, time.perf_counter() - t0, inst.time
 
 
-def _branch(inst, spec, record):
+def _branch(
+    inst: Instance, spec: BranchSpec, record: bool
+) -> tuple[dict[str, float], str, npt.NDArray[np.float64] | None]:
     """The branch from inst's present point: the turbulence of the branch's seed on from here."""
     inst.set({"turbulence_seed": fmu_seed(spec.seed), "turbulence_intensity": spec.gust_sigma_m_s})
     return fly(inst, spec.branch_s, STEP_S, spec.command_delta_altitude_ft * FT, record)
 
 
-def run(ref, spec, state=None, state_time=None, record=False):
+@overload
+def run(
+    ref: FmuRef,
+    spec: BranchSpec,
+    state: bytes | None = None,
+    state_time: float | None = None,
+    record: Literal[False] = False,
+) -> Row: ...
+@overload
+def run(
+    ref: FmuRef, spec: BranchSpec, state: bytes | None = None, state_time: float | None = None, *, record: Literal[True]
+) -> tuple[Row, npt.NDArray[np.float64] | None]: ...
+def run(
+    ref: FmuRef,
+    spec: BranchSpec,
+    state: bytes | None = None,
+    state_time: float | None = None,
+    record: bool = False,
+) -> Row | tuple[Row, npt.NDArray[np.float64] | None]:
     """One branch: from the deserialized `state` at `state_time`, or (spec.from_zero) soaked
     from t = 0 in this instance. A row (with `record`, (row, trace))."""
     t0 = time.perf_counter()
@@ -79,6 +101,8 @@ def run(ref, spec, state=None, state_time=None, record=False):
                 t_ready = time.perf_counter()
                 results, reason, trace = _branch(inst, spec, record)
         else:
+            if state is None or state_time is None:
+                raise ValueError("a branch not flown from t = 0 needs the saved state and its time")
             with h.instance({}, initialize=False) as inst:
                 inst.restore(state, state_time)
                 t_ready = time.perf_counter()
@@ -94,16 +118,16 @@ def run(ref, spec, state=None, state_time=None, record=False):
 
 
 def specs(
-    master_seed,
-    n,
-    reruns,
-    mach=8.0,
-    altitude_ft=85000.0,
-    soak_s=7200.0,
-    branch_s=30.0,
-    gust_sigma_m_s=1.0,
-    command_sigma_ft=100.0,
-):
+    master_seed: int,
+    n: int,
+    reruns: int,
+    mach: float = 8.0,
+    altitude_ft: float = 85000.0,
+    soak_s: float = 7200.0,
+    branch_s: float = 30.0,
+    gust_sigma_m_s: float = 1.0,
+    command_sigma_ft: float = 100.0,
+) -> list[BranchSpec]:
     """n branches (seeded turbulence, altitude command drawn N(0, command_sigma_ft)) and `reruns`
     control runs from t = 0 that repeat the first `reruns` branches."""
     from .montecarlo import seeds

@@ -17,6 +17,8 @@ the dynamic duct (dynamic_propulsion) the combustor's air flow is the duct's, no
 flow, and f here is approximate.
 """
 
+from collections.abc import Mapping
+
 GAMMA_AIR = 1.4  # the combustor's gamma (constants.rs GAMMA_AIR)
 
 OUTPUTS = [
@@ -29,13 +31,13 @@ OUTPUTS = [
 ]
 
 
-def rayleigh_t0_ratio(mach, gamma=GAMMA_AIR):
+def rayleigh_t0_ratio(mach: float, gamma: float = GAMMA_AIR) -> float:
     """T0/T0* of Rayleigh flow at `mach`."""
     m2 = mach * mach
     return (gamma + 1.0) * m2 * (2.0 + (gamma - 1.0) * m2) / (1.0 + gamma * m2) ** 2
 
 
-def margin(y):
+def margin(y: Mapping[str, float]) -> float:
     """Heat-addition margin to thermal choking from a dict of the OUTPUTS."""
     f = y["fuel_mass_flow"] / y["captured_mass_flow"]
     tau = y["combustor_exit_total_temperature"] / y["combustor_inlet_total_temperature"] * (1 + f) ** 2

@@ -8,35 +8,44 @@ one that still fails (e.g. KilledWorker after repeated crashes) becomes a row wi
 Either way the study goes on and no row is lost.
 """
 
+from __future__ import annotations
+
 import io
 import os
 import pathlib
 import zipfile
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING, Any, TypeVar, cast
 
+from distributed.diagnostics.plugin import WorkerPlugin
 from tqdm import tqdm
+
+from .rows import Row
+
+if TYPE_CHECKING:
+    from distributed import Client, Worker
+    from distributed.security import Security
+
+    from .fmu import FmuRef
+
+S = TypeVar("S")
 
 PACKAGE_DIR = pathlib.Path(__file__).resolve().parent
 #: Columns that measure the machine, not the model: left out when runs are compared.
 TIMING_PREFIX = "wall_"
 
 
-def _worker_plugin_base():
-    from distributed.diagnostics.plugin import WorkerPlugin
-
-    return WorkerPlugin
-
-
-class ShipFmu(_worker_plugin_base()):
+class ShipFmu(WorkerPlugin):
     """Worker plugin: writes the FMU's bytes into the worker's local directory on setup (also on
     workers that join or are restarted later), so every worker reads the FMU from its own disk."""
 
-    def __init__(self, ref, data):
+    def __init__(self, ref: FmuRef, data: bytes) -> None:
         self.name = ref.plugin_name
         self.filename = f"{ref.sha256[:16]}-{pathlib.Path(ref.path).name}"
         self.data = data
-        self.local_path = None
+        self.local_path: str | None = None
 
-    def setup(self, worker) -> None:
+    def setup(self, worker: Worker) -> None:
         path = pathlib.Path(worker.local_directory) / self.filename
         if not path.exists():
             tmp = path.with_suffix(".part")
@@ -44,11 +53,11 @@ class ShipFmu(_worker_plugin_base()):
             os.replace(tmp, path)
         self.local_path = str(path)
 
-    def teardown(self, worker) -> None:
+    def teardown(self, worker: Worker) -> None:
         pass
 
 
-def _package_zip():
+def _package_zip() -> bytes:
     """This package as a zip for Client.upload_file (workers of an external cluster import it)."""
     buf = io.BytesIO()
     with zipfile.ZipFile(buf, "w") as z:
@@ -57,7 +66,9 @@ def _package_zip():
     return buf.getvalue()
 
 
-def tls_security(ca_file, cert_file, key_file):
+def tls_security(
+    ca_file: str | os.PathLike[str], cert_file: str | os.PathLike[str], key_file: str | os.PathLike[str]
+) -> Security:
     """Dask's security for a `tls://` scheduler: the CA that signed the cluster's certificates and
     this client's certificate and key (mutual TLS: the scheduler and the workers refuse a client
     without a certificate of that CA)."""
@@ -68,7 +79,9 @@ def tls_security(ca_file, cert_file, key_file):
     )
 
 
-def connect(scheduler=None, workers=2, ref=None, security=None):
+def connect(
+    scheduler: str | None = None, workers: int = 2, ref: FmuRef | None = None, security: Security | None = None
+) -> Client:
     """A dask.distributed Client: to `scheduler` (address; `security` for a `tls://` one, see
     `tls_security`) or to a new LocalCluster of `workers` single-threaded worker processes. Ships
     the FMU of `ref` to every worker."""
@@ -92,14 +105,22 @@ def connect(scheduler=None, workers=2, ref=None, security=None):
     return client
 
 
-def close(client) -> None:
+def close(client: Client) -> None:
     cluster = getattr(client, "cluster", None)
     client.close()
     if cluster is not None:
         cluster.close()
 
 
-def run_tasks(fn, specs, client=None, desc="runs", on_result=None, lost_row=None, kwargs=None):
+def run_tasks(
+    fn: Callable[..., Row],
+    specs: Sequence[S],
+    client: Client | None = None,
+    desc: str = "runs",
+    on_result: Callable[[int], object] | None = None,
+    lost_row: Callable[[S, str], Row] | None = None,
+    kwargs: dict[str, Any] | None = None,
+) -> list[Row]:
     """Rows of `fn(spec)` for every spec, in the order of `specs`.
 
     With `client`, the specs go to the cluster and results are collected as they complete (a
@@ -109,7 +130,7 @@ def run_tasks(fn, specs, client=None, desc="runs", on_result=None, lost_row=None
     raised past fn's own handling, or its workers kept dying) becomes `lost_row(spec, reason)`.
     """
     kwargs = kwargs or {}
-    rows = [None] * len(specs)
+    rows: list[Row | None] = [None] * len(specs)
     bar = tqdm(total=len(specs), desc=desc, unit="run", disable=os.environ.get("SWEEP_NO_BAR") == "1")
     if client is None:
         for i, spec in enumerate(specs):
@@ -137,4 +158,4 @@ def run_tasks(fn, specs, client=None, desc="runs", on_result=None, lost_row=None
             if on_result:
                 on_result(done)
     bar.close()
-    return rows
+    return cast("list[Row]", rows)  # each one filled above, or an exception raised

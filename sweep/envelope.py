@@ -19,13 +19,16 @@ response.
 """
 
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from . import choking
-from .fmu import RunFailed, handle
-from .rows import failed_row, ok_row
+from .fmu import FmuRef, Instance, RunFailed, handle
+from .rows import Row, failed_row, ok_row
 
 FT = 0.3048
 TRIM_OUTPUTS = ["trim_alpha", "trim_elevator", "trim_equivalence_ratio", "trim_residual", "trim_velocity"]
@@ -47,15 +50,16 @@ class EnvelopeSpec:
     seed: int = 0  # the envelope has no random input; kept so every study's rows have a seed
 
 
-def grid(machs, altitudes_ft, **kw):
-    specs = []
+def grid(machs: Sequence[float], altitudes_ft: Sequence[float], **kw: Any) -> list[EnvelopeSpec]:
+    """The grid's specs, altitude by altitude; `kw` sets the other EnvelopeSpec fields."""
+    specs: list[EnvelopeSpec] = []
     for alt in altitudes_ft:
         for m in machs:
             specs.append(EnvelopeSpec(len(specs), float(m), float(alt), **kw))
     return specs
 
 
-def prony_roots(x, order, dt):
+def prony_roots(x: npt.NDArray[np.float64], order: int, dt: float) -> npt.NDArray[np.complex128]:
     """Continuous-time roots (1/s) of an order-`order` linear-prediction fit of samples `x`."""
     rows = np.column_stack([x[order - 1 - i : len(x) - 1 - i] for i in range(order)])
     a = np.linalg.lstsq(rows, x[order:], rcond=None)[0]
@@ -63,7 +67,7 @@ def prony_roots(x, order, dt):
     return np.log(z) / dt
 
 
-def short_period_root(inst, spec, trim_alpha):
+def short_period_root(inst: Instance, spec: EnvelopeSpec, trim_alpha: float) -> tuple[float, float]:
     """Unstable short-period root (1/s) and the spread between the order-2 and order-3 fits."""
     vr_alpha = inst.vr["alpha"]
     vr_de = inst.vr["delta_elevator"]
@@ -89,7 +93,7 @@ def short_period_root(inst, spec, trim_alpha):
     return r2, abs(r3 - r2)
 
 
-def run(ref, spec):
+def run(ref: FmuRef, spec: EnvelopeSpec) -> Row:
     """One grid point: a row with the trim, its choking margin and short-period root, or the
     reason the trim fails."""
     t0 = time.perf_counter()

@@ -4,8 +4,9 @@ command, reduced to the statistics the Monte Carlo and branch studies report."""
 import re
 
 import numpy as np
+import numpy.typing as npt
 
-from .fmu import RunFailed
+from .fmu import Instance, RunFailed
 
 FT = 0.3048
 N_STATIONS = 10
@@ -24,7 +25,9 @@ SURFACE = [f"surface_temperature_{i}" for i in range(1, N_STATIONS + 1)]
 STRUCTURE = [f"structure_temperature_{i}" for i in range(1, N_STATIONS + 1)]
 
 
-def fly(inst, duration_s, dt, command_delta_altitude_m=0.0, record=False):
+def fly(
+    inst: Instance, duration_s: float, dt: float, command_delta_altitude_m: float = 0.0, record: bool = False
+) -> tuple[dict[str, float], str, npt.NDArray[np.float64] | None]:
     """Steps `inst` for `duration_s` from inst.time through the FMU's own turbulence (when it is
     on; the gust input gust_vertical_velocity is left at 0), the altitude set-point moved by
     `command_delta_altitude_m`. The gust rms reported is that of the FMU's
@@ -76,7 +79,7 @@ def fly(inst, duration_s, dt, command_delta_altitude_m=0.0, record=False):
 _PREFIXES = [r"^fmi2DoStep stopped at t = [^:]*: ", r"^initialization failed: "]
 
 
-def reason_class(reason):
+def reason_class(reason: str) -> str:
     """A short class of a failure reason (for counting): its first and last clauses, without the
     time and the numbers."""
     r = reason

@@ -6,6 +6,8 @@ string parameter, which names a JSON file inside the FMU's resources folder: eac
 perturbed copy of ``resources/vehicle.json`` there under a unique name and removes it afterwards.
 """
 
+from __future__ import annotations
+
 import atexit
 import ctypes
 import hashlib
@@ -15,8 +17,18 @@ import pathlib
 import shutil
 import tempfile
 import uuid
+from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, cast
+
+if TYPE_CHECKING:
+    from distributed import Worker
+
+    from .engine import ShipFmu
+
+#: A value of an FMI variable as the studies set it (Real, Integer/Enumeration, Boolean, String).
+Value = float | int | bool | str
 
 FMI2_LAST_SUCCESSFUL_TIME = 2  # fmi2StatusKind
 
@@ -25,7 +37,7 @@ class RunFailed(Exception):
     """A run that cannot go on: failed initialization (trim) or a step that returned
     fmi2Discard / fmi2Error. `reason` is the FMU's own message when it logged one."""
 
-    def __init__(self, reason, time=float("nan")):
+    def __init__(self, reason: str, time: float = float("nan")) -> None:
         super().__init__(reason)
         self.reason = reason
         self.time = time
@@ -40,7 +52,7 @@ class FmuRef:
     sha256: str
 
     @staticmethod
-    def of(path):
+    def of(path: str | os.PathLike[str]) -> FmuRef:
         data = pathlib.Path(path).read_bytes()
         return FmuRef(str(pathlib.Path(path).resolve()), hashlib.sha256(data).hexdigest())
 
@@ -48,14 +60,17 @@ class FmuRef:
     def plugin_name(self) -> str:
         return f"sweep-fmu-{self.sha256[:16]}"
 
-    def local_path(self):
+    def local_path(self) -> pathlib.Path:
         """The FMU file on this process: the shipped copy on a Dask worker, else `path`."""
         worker = _this_worker()
-        plugin = worker.plugins.get(self.plugin_name) if worker is not None else None
-        return pathlib.Path(plugin.local_path) if plugin is not None else pathlib.Path(self.path)
+        plugin = cast("ShipFmu | None", worker.plugins.get(self.plugin_name)) if worker is not None else None
+        if plugin is None:
+            return pathlib.Path(self.path)
+        assert plugin.local_path is not None, "a worker sets its plugins up before it runs a task"
+        return pathlib.Path(plugin.local_path)
 
 
-def _this_worker():
+def _this_worker() -> Worker | None:
     """The Dask worker running this code, or None."""
     try:
         from distributed import get_worker
@@ -65,10 +80,10 @@ def _this_worker():
         return None
 
 
-_HANDLES = {}
+_HANDLES: dict[str, FmuHandle] = {}
 
 
-def handle(ref):
+def handle(ref: FmuRef) -> FmuHandle:
     """The process-wide extracted FMU for `ref` (extracted on first use)."""
     h = _HANDLES.get(ref.sha256)
     if h is None:
@@ -82,30 +97,32 @@ def handle(ref):
 class FmuHandle:
     """One extracted FMU: model description, value references, the base vehicle configuration."""
 
-    def __init__(self, fmu_path, scratch=None):
+    def __init__(self, fmu_path: str | os.PathLike[str], scratch: str | None = None) -> None:
         from fmpy import extract, read_model_description
 
         self.fmu_path = pathlib.Path(fmu_path)
-        self.md = read_model_description(str(fmu_path))
+        self.md: Any = read_model_description(str(fmu_path))  # fmpy's ModelDescription
         unzipdir = tempfile.mkdtemp(prefix="sweep-fmu-", dir=scratch)
         self.unzipdir = pathlib.Path(extract(str(fmu_path), unzipdir=unzipdir))
         atexit.register(shutil.rmtree, self.unzipdir, True)
         self.resources = self.unzipdir / "resources"
-        self.variables = {v.name: v for v in self.md.modelVariables}
-        self.vr = {n: v.valueReference for n, v in self.variables.items()}
-        self.base_config = json.loads((self.resources / "vehicle.json").read_text())
+        self.variables: dict[str, Any] = {v.name: v for v in self.md.modelVariables}  # fmpy ScalarVariables
+        self.vr: dict[str, int] = {n: v.valueReference for n, v in self.variables.items()}
+        self.base_config: dict[str, Any] = json.loads((self.resources / "vehicle.json").read_text())
 
-    def write_config(self, config):
+    def write_config(self, config: Mapping[str, Any]) -> str:
         """Writes `config` into the resources folder under a unique name; returns the name."""
         name = f"sweep-{os.getpid()}-{uuid.uuid4().hex}.json"
         (self.resources / name).write_text(json.dumps(config))
         return name
 
-    def remove_config(self, name) -> None:
+    def remove_config(self, name: str) -> None:
         (self.resources / name).unlink(missing_ok=True)
 
     @contextmanager
-    def instance(self, params, config=None, initialize=True):
+    def instance(
+        self, params: Mapping[str, Value], config: Mapping[str, Any] | None = None, initialize: bool = True
+    ) -> Iterator[Instance]:
         """An initialized FMU2Slave with `params` ({name: value}) set in initialization mode and,
         if `config` is given, that vehicle configuration; freed on exit. Raises RunFailed with
         the FMU's message when initialization (the trim) fails."""
@@ -128,7 +145,7 @@ class FmuHandle:
 class Instance:
     """An fmpy FMU2Slave whose log messages are kept (`log`), with the calls the studies use."""
 
-    def __init__(self, h, name):
+    def __init__(self, h: FmuHandle, name: str) -> None:
         from fmpy import calloc, free
         from fmpy.fmi2 import (
             FMU2Slave,
@@ -141,10 +158,12 @@ class Instance:
 
         self.h = h
         self.vr = h.vr
-        self.log = []
+        self.log: list[tuple[int, str, str]] = []  # (fmi2Status, category, message)
         self.time = 0.0
 
-        def logger(_env, _name, status, category, message):
+        def logger(
+            _env: object, _name: bytes | None, status: int, category: bytes | None, message: bytes | None
+        ) -> None:
             self.log.append(
                 (status, (category or b"").decode(errors="replace"), (message or b"").decode(errors="replace"))
             )
@@ -165,7 +184,7 @@ class Instance:
         self.slave.instantiate(callbacks=cb, loggingOn=False)
         self._freed = False
 
-    def last_message(self, default):
+    def last_message(self, default: str) -> str:
         """The FMU's last error (else warning) message, else `default`."""
         for wanted in (3, 2, 1):  # fmi2Error, fmi2Discard, fmi2Warning
             for status, _cat, msg in reversed(self.log):
@@ -173,7 +192,7 @@ class Instance:
                     return msg
         return default
 
-    def set(self, values) -> None:
+    def set(self, values: Mapping[str, Value]) -> None:
         """Sets {name: value} with the setter of each variable's type."""
         for name, value in values.items():
             v = self.h.variables[name]
@@ -188,7 +207,7 @@ class Instance:
             else:
                 raise ValueError(f"{name}: type {v.type}")
 
-    def initialize(self, params, start_time=0.0) -> None:
+    def initialize(self, params: Mapping[str, Value], start_time: float = 0.0) -> None:
         from fmpy.fmi1 import FMICallException
 
         try:
@@ -200,13 +219,13 @@ class Instance:
             raise RunFailed(self.last_message(f"initialization: {e}"), start_time) from None
         self.time = start_time
 
-    def get(self, names):
+    def get(self, names: Sequence[str]) -> dict[str, float]:
         return dict(zip(names, self.slave.getReal([self.vr[n] for n in names])))
 
-    def get_reals(self, vrs):
+    def get_reals(self, vrs: Sequence[int]) -> list[float]:
         return self.slave.getReal(vrs)
 
-    def step(self, dt) -> None:
+    def step(self, dt: float) -> None:
         """One communication step from self.time; RunFailed on fmi2Discard or fmi2Error."""
         from fmpy.fmi1 import FMICallException
 
@@ -221,7 +240,7 @@ class Instance:
             raise RunFailed(self.last_message(f"doStep: {e}"), reached) from None
         self.time += dt
 
-    def serialize(self):
+    def serialize(self) -> bytes:
         """The FMU state as bytes (fmi2GetFMUstate + fmi2SerializeFMUstate)."""
         state = self.slave.getFMUstate()
         try:
@@ -229,7 +248,7 @@ class Instance:
         finally:
             self.slave.freeFMUstate(state)
 
-    def restore(self, data, time) -> None:
+    def restore(self, data: bytes, time: float) -> None:
         """Loads a serialized state (fmi2DeSerializeFMUstate + fmi2SetFMUstate) at `time`."""
         state = self.slave.deSerializeFMUstate(data)
         try:

@@ -15,13 +15,15 @@ sigma 0.15; elevator effectiveness +-10 % (normal, clipped to [0.5, 1.5]).
 
 import time
 from dataclasses import dataclass
+from typing import Literal, overload
 
 import numpy as np
+import numpy.typing as npt
 
 from . import uncertain
 from .flight import fly
-from .fmu import RunFailed, handle
-from .rows import failed_row, ok_row
+from .fmu import FmuRef, RunFailed, handle
+from .rows import Row, failed_row, ok_row
 
 FT = 0.3048
 STEP_S = 0.01
@@ -49,12 +51,14 @@ class MonteCarloSpec:
     elevator_effectiveness: float
 
 
-def seeds(master_seed, n):
+def seeds(master_seed: int, n: int) -> list[int]:
     """Per-run seeds (uint32) of a study's master seed."""
     return [int(s) for s in np.random.SeedSequence(master_seed).generate_state(n)]
 
 
-def draw(run_id, seed, mach, altitude_ft, duration_s, gust_sigma_m_s):
+def draw(
+    run_id: int, seed: int, mach: float, altitude_ft: float, duration_s: float, gust_sigma_m_s: float
+) -> MonteCarloSpec:
     rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence([seed, 0])))
     return MonteCarloSpec(
         run_id=run_id,
@@ -71,17 +75,28 @@ def draw(run_id, seed, mach, altitude_ft, duration_s, gust_sigma_m_s):
     )
 
 
-def specs(master_seed, n, mach=8.0, altitude_ft=85000.0, duration_s=60.0, gust_sigma_m_s=1.0):
+def specs(
+    master_seed: int,
+    n: int,
+    mach: float = 8.0,
+    altitude_ft: float = 85000.0,
+    duration_s: float = 60.0,
+    gust_sigma_m_s: float = 1.0,
+) -> list[MonteCarloSpec]:
     return [draw(i, s, mach, altitude_ft, duration_s, gust_sigma_m_s) for i, s in enumerate(seeds(master_seed, n))]
 
 
-def fmu_seed(seed):
+def fmu_seed(seed: int) -> int:
     """The run's uint32 seed as the FMU's Integer (int32) turbulence_seed: the same 32 bits (the
     FMU reads them back as unsigned)."""
     return seed - (1 << 32) if seed >= 1 << 31 else seed
 
 
-def run(ref, spec, record=False):
+@overload
+def run(ref: FmuRef, spec: MonteCarloSpec, record: Literal[False] = False) -> Row: ...
+@overload
+def run(ref: FmuRef, spec: MonteCarloSpec, record: Literal[True]) -> tuple[Row, npt.NDArray[np.float64] | None]: ...
+def run(ref: FmuRef, spec: MonteCarloSpec, record: bool = False) -> Row | tuple[Row, npt.NDArray[np.float64] | None]:
     """One closed-loop run: a row (ok, or failed with the FMU's reason: no trim, left the
     envelope). With `record`, (row, trace)."""
     t0 = time.perf_counter()

@@ -1,6 +1,7 @@
 """Results files, PNG plots and the one HTML page of a study (templates/study.html, Jinja2)."""
 
 import pathlib
+from collections.abc import Mapping, Sequence
 
 import matplotlib
 
@@ -11,13 +12,14 @@ import pandas as pd  # noqa: E402
 from jinja2 import Environment, FileSystemLoader, select_autoescape  # noqa: E402
 
 from .flight import reason_class  # noqa: E402
+from .rows import Row  # noqa: E402
 
 TEMPLATES = Environment(
     loader=FileSystemLoader(pathlib.Path(__file__).parent / "templates"), autoescape=select_autoescape(["html"])
 )
 
 
-def save_rows(rows, out_dir, name):
+def save_rows(rows: Sequence[Row], out_dir: pathlib.Path, name: str) -> pd.DataFrame:
     """Rows as a DataFrame sorted by run_id, written to out_dir/name.parquet."""
     df = pd.DataFrame.from_records(rows).sort_values("run_id").reset_index(drop=True)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -25,7 +27,7 @@ def save_rows(rows, out_dir, name):
     return df
 
 
-def failure_table(df):
+def failure_table(df: pd.DataFrame) -> pd.DataFrame:
     failed = df[df.status != "ok"]
     if failed.empty:
         return pd.DataFrame({"reason": [], "runs": []})
@@ -33,13 +35,23 @@ def failure_table(df):
     return classes.value_counts().rename_axis("reason").reset_index(name="runs")
 
 
-def _without_empty_columns(df):
+def _without_empty_columns(df: pd.DataFrame) -> tuple[pd.DataFrame, list[str]]:
     """df without the columns that hold no value in any row; and their names."""
     empty = [c for c in df.columns if df[c].isna().all()]
     return df.drop(columns=empty), empty
 
 
-def page(out_dir, name, title, command, wall_s, summary_html, images, df, columns) -> None:
+def page(
+    out_dir: pathlib.Path,
+    name: str,
+    title: str,
+    command: str,
+    wall_s: float,
+    summary_html: str,
+    images: Sequence[str],
+    df: pd.DataFrame,
+    columns: Sequence[str],
+) -> None:
     """Writes out_dir/name.html: the command, the run time, a summary, the figures, the failures
     and the table of runs (`columns` of df, less those without any value)."""
     failed_rows = df[df.status != "ok"]
@@ -64,7 +76,7 @@ def page(out_dir, name, title, command, wall_s, summary_html, images, df, column
     (out_dir / f"{name}.html").write_text(text)
 
 
-def envelope_maps(df, path) -> None:
+def envelope_maps(df: pd.DataFrame, path: pathlib.Path) -> None:
     """Maps over the Mach x altitude grid; failed trims marked with the class of their reason."""
     machs = np.sort(df.mach.unique())
     alts = np.sort(df.altitude_ft.unique())
@@ -105,7 +117,7 @@ def envelope_maps(df, path) -> None:
     plt.close(fig)
 
 
-def montecarlo_figure(df, path, title) -> None:
+def montecarlo_figure(df: pd.DataFrame, path: pathlib.Path, title: str) -> None:
     ok = df.status == "ok"
     fig, axes = plt.subplots(2, 3, figsize=(16, 9), constrained_layout=True)
     for ax, (col, label) in zip(
@@ -179,7 +191,7 @@ def montecarlo_figure(df, path, title) -> None:
     plt.close(fig)
 
 
-def branch_figure(df, base_wall_s, path) -> None:
+def branch_figure(df: pd.DataFrame, base_wall_s: float, path: pathlib.Path) -> None:
     fig, axes = plt.subplots(1, 2, figsize=(13, 4.5), constrained_layout=True)
     br = df[~df.from_zero]
     z = df[df.from_zero]
@@ -195,5 +207,5 @@ def branch_figure(df, base_wall_s, path) -> None:
     plt.close(fig)
 
 
-def html_table(d):
+def html_table(d: Mapping[str, object]) -> str:
     return pd.DataFrame([d]).to_html(index=False, float_format=lambda x: f"{x:.4g}")

@@ -1,39 +1,63 @@
 """The three studies end to end: specs, the runs (on a Dask client or serially), the results
 file, the plots and the HTML page. Each returns its DataFrame (and the branch study its timing)."""
 
+from __future__ import annotations
+
+import pathlib
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
+
 import numpy as np
 import pandas as pd
 
 from . import branch, envelope, montecarlo, report
 from .engine import run_tasks
-from .rows import failed_row
+from .fmu import FmuRef
+from .rows import Row, failed_row
+
+if TYPE_CHECKING:
+    from _typeshed import DataclassInstance
+    from distributed import Client
+
+#: Called with the number of runs done after each one (engine.run_tasks).
+OnResult = Callable[[int], object] | None
 
 
 class _Bound:
     """fn(ref, spec, **kw) as a picklable callable of spec (what client.map ships)."""
 
-    def __init__(self, fn, ref):
+    def __init__(self, fn: Callable[..., Row], ref: FmuRef) -> None:
         self.fn, self.ref = fn, ref
 
-    def __call__(self, spec, **kw):
+    def __call__(self, spec: DataclassInstance, **kw: object) -> Row:
         return self.fn(self.ref, spec, **kw)
 
 
-def _lost(spec, reason):
+def _lost(spec: DataclassInstance, reason: str) -> Row:
     return failed_row(spec, reason)
 
 
-def run_envelope(ref, client, machs, altitudes_ft, on_result=None):
+def run_envelope(
+    ref: FmuRef,
+    client: Client | None,
+    machs: Sequence[float],
+    altitudes_ft: Sequence[float],
+    on_result: OnResult = None,
+) -> list[Row]:
     specs = envelope.grid(machs, altitudes_ft)
     return run_tasks(_Bound(envelope.run, ref), specs, client, "envelope", on_result, _lost)
 
 
-def run_montecarlo(ref, client, seed, n, on_result=None, **kw):
+def run_montecarlo(
+    ref: FmuRef, client: Client | None, seed: int, n: int, on_result: OnResult = None, **kw: float
+) -> list[Row]:
     specs = montecarlo.specs(seed, n, **kw)
     return run_tasks(_Bound(montecarlo.run, ref), specs, client, "montecarlo", on_result, _lost)
 
 
-def run_branch(ref, client, seed, n, reruns, on_result=None, **kw):
+def run_branch(
+    ref: FmuRef, client: Client | None, seed: int, n: int, reruns: int, on_result: OnResult = None, **kw: float
+) -> tuple[list[Row], float, bytes, float]:
     """(rows, base_wall_s, state_bytes, state_time). The saved point is flown on a worker (or
     here without a client), its state sent once to every worker."""
     specs = branch.specs(seed, n, reruns, **kw)
@@ -55,7 +79,7 @@ def run_branch(ref, client, seed, n, reruns, on_result=None, **kw):
     return rows, base_wall, state, t_state
 
 
-def envelope_report(rows, out, command, wall):
+def envelope_report(rows: Sequence[Row], out: pathlib.Path, command: str, wall: float) -> pd.DataFrame:
     df = report.save_rows(rows, out, "envelope")
     report.envelope_maps(df, out / "envelope.png")
     ok = df[df.status == "ok"]
@@ -98,7 +122,7 @@ def envelope_report(rows, out, command, wall):
     return df
 
 
-def montecarlo_report(rows, out, command, wall):
+def montecarlo_report(rows: Sequence[Row], out: pathlib.Path, command: str, wall: float) -> pd.DataFrame:
     df = report.save_rows(rows, out, "montecarlo")
     m = df.iloc[0]
     report.montecarlo_figure(
@@ -109,7 +133,7 @@ def montecarlo_report(rows, out, command, wall):
     )
     ok = df.status == "ok"
 
-    def pct(col, q):
+    def pct(col: str, q: float) -> float:
         return float(np.nanpercentile(df[col], q)) if col in df else np.nan
 
     summary = report.html_table(
@@ -151,7 +175,7 @@ def montecarlo_report(rows, out, command, wall):
     return df
 
 
-def branch_summary(df, base_wall):
+def branch_summary(df: pd.DataFrame, base_wall: float) -> dict[str, float | str]:
     br = df[~df.from_zero]
     z = df[df.from_zero]
     identical = []
@@ -171,7 +195,9 @@ def branch_summary(df, base_wall):
     }
 
 
-def branch_report(rows, base_wall, out, command, wall):
+def branch_report(
+    rows: Sequence[Row], base_wall: float, out: pathlib.Path, command: str, wall: float
+) -> tuple[pd.DataFrame, dict[str, float | str]]:
     df = report.save_rows(rows, out, "branch")
     info = branch_summary(df, base_wall)
     report.branch_figure(df, base_wall, out / "branch.png")

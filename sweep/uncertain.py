@@ -26,6 +26,7 @@ Each factor names the keys it changes and why (keys as in resources/vehicle.json
 """
 
 import copy
+from typing import Any
 
 #: Name of the payload block that is moved to shift the cg.
 PAYLOAD_BAY = "payload bay"
@@ -33,14 +34,14 @@ PAYLOAD_BAY = "payload bay"
 FUEL_FRACTION_DEFAULT = 1.0
 
 
-def _by_name(items, name):
+def _by_name(items: list[dict[str, Any]], name: str) -> dict[str, Any]:
     for item in items:
         if item.get("name") == name:
             return item
     raise KeyError(f"vehicle.json has no entry named {name!r}")
 
 
-def _dry_and_fuel_mass(structure, fuel_fraction):
+def _dry_and_fuel_mass(structure: dict[str, Any], fuel_fraction: float) -> tuple[float, float]:
     """Dry and fuel mass (slug per ft of span) of the configuration's line masses and blocks."""
     st = structure["airframe"]["station_ft"]
     m = structure["airframe"]["line_mass_slug_per_ft2"]
@@ -51,14 +52,14 @@ def _dry_and_fuel_mass(structure, fuel_fraction):
 
 
 def perturbed(
-    base,
-    mass_scale=1.0,
-    cg_shift_ft=0.0,
-    k_insulation=1.0,
-    k_outer_skin=1.0,
-    elevator_effectiveness=1.0,
-    fuel_fraction=FUEL_FRACTION_DEFAULT,
-):
+    base: dict[str, Any],
+    mass_scale: float = 1.0,
+    cg_shift_ft: float = 0.0,
+    k_insulation: float = 1.0,
+    k_outer_skin: float = 1.0,
+    elevator_effectiveness: float = 1.0,
+    fuel_fraction: float = FUEL_FRACTION_DEFAULT,
+) -> dict[str, Any]:
     """A deep copy of the configuration `base` (parsed vehicle.json) with the factors applied."""
     cfg = copy.deepcopy(base)
     s = cfg["structure"]
