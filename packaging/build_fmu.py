@@ -22,6 +22,8 @@ import subprocess
 import sys
 import tempfile
 import zipfile
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import fmi3_package
 
@@ -30,12 +32,22 @@ DIST = ROOT / "dist"
 MODEL = "HypersonicVehicle"
 FMU = DIST / f"{MODEL}.fmu"
 WIN64_TARGET = "x86_64-pc-windows-gnu"
+#: An FMU's contents: zip entry name -> bytes.
+Entries = dict[str, bytes]
 
 
 class Platform:
     """One binary of the FMU: where cargo builds it and which binutils strip it."""
 
-    def __init__(self, name, target, built, shipped, binutils_prefix, package=None):
+    def __init__(
+        self,
+        name: str,
+        target: str | None,
+        built: pathlib.Path,
+        shipped: str,
+        binutils_prefix: str,
+        package: str | None = None,
+    ) -> None:
         self.name = name
         self.package = package  # None: the root package (the vehicle)
         self.target = target  # None: the host
@@ -43,10 +55,10 @@ class Platform:
         self.shipped = shipped  # file name inside binaries/<name>/
         self.prefix = binutils_prefix
 
-    def tool(self, name) -> str:
+    def tool(self, name: str) -> str:
         return f"{self.prefix}{name}"
 
-    def missing_tools(self):
+    def missing_tools(self) -> list[str]:
         """What this machine lacks to build and strip this platform's library."""
         missing = [t for t in (self.tool("objcopy"), self.tool("strip")) if not shutil.which(t)]
         if self.target is not None:
@@ -82,7 +94,7 @@ class Platform:
             return out.read_bytes()
 
 
-def documentation_files() -> dict:
+def documentation_files() -> Entries:
     """The built manual, zip entry -> bytes, under documentation/."""
     import docs_build  # scripts/docs_build.py, installed by scripts/setup_venv.sh
 
@@ -95,7 +107,7 @@ def documentation_files() -> dict:
         }
 
 
-def write_zip(fmu: pathlib.Path, entries: dict) -> None:
+def write_zip(fmu: pathlib.Path, entries: Mapping[str, bytes]) -> None:
     """An FMU archive of `entries` (zip name -> bytes), fixed dates, binaries executable."""
     tmp = fmu.with_suffix(".tmp")
     with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
@@ -108,8 +120,9 @@ def write_zip(fmu: pathlib.Path, entries: dict) -> None:
     tmp.replace(fmu)
 
 
-def build_zip(binaries: dict, extra: dict) -> dict:
-    """Writes dist/HypersonicVehicle.fmu; returns its entries."""
+def build_zip(binaries: Mapping[str, bytes], extra: Mapping[str, Any]) -> Entries:
+    """Writes dist/HypersonicVehicle.fmu; returns its entries. `extra`: more entries (name ->
+    bytes) and, under "documentation", the manual's entries (else built here)."""
     DIST.mkdir(exist_ok=True)
     entries = {
         "modelDescription.xml": (ROOT / "modelDescription.xml").read_bytes(),
@@ -130,7 +143,7 @@ def build_zip(binaries: dict, extra: dict) -> dict:
 REFERENCE_STEP_S = 0.01
 
 
-def reference_files() -> dict:
+def reference_files() -> Entries:
     """Simulates the default experiment (the default scenario's input) and returns the
     cross-check files."""
     import scenario  # scripts/scenario.py (the default scenario), installed by scripts/setup_venv.sh
@@ -138,7 +151,7 @@ def reference_files() -> dict:
     result, inputs, opts = scenario.simulate(FMU, step=REFERENCE_STEP_S)
     files = {
         f"{MODEL}_ref.csv": scenario.to_csv(result, scenario.REFERENCE_OUTPUTS),
-        f"{MODEL}_in.csv": scenario.to_csv(inputs, inputs.dtype.names[1:]),
+        f"{MODEL}_in.csv": scenario.to_csv(inputs, scenario.INPUTS),
         f"{MODEL}_ref.opt": "".join(f"{k}, {v}\n" for k, v in opts.items()),
     }
     cc = DIST / "crosscheck"
@@ -150,7 +163,7 @@ def reference_files() -> dict:
     return {f"documentation/crosscheck/{k}": v.encode() for k, v in files.items()}
 
 
-def platforms(model: str, package=None):
+def platforms(model: str, package: str | None = None) -> tuple[Platform, Platform]:
     """The linux64 and win64 builds of the cdylib `model` (of the workspace member `package`)."""
     return (
         Platform("linux64", None, ROOT / "target" / "release" / f"lib{model}.so", f"{model}.so", "", package),
@@ -168,10 +181,12 @@ def platforms(model: str, package=None):
 LINUX64, WIN64 = platforms(MODEL)
 
 
-def built_binaries(require_win64: bool, builds=(LINUX64, WIN64), debug_root=DIST / "debug") -> dict:
+def built_binaries(
+    require_win64: bool, builds: Sequence[Platform] = (LINUX64, WIN64), debug_root: pathlib.Path = DIST / "debug"
+) -> Entries:
     """Builds and strips every platform this machine can build: zip entry -> bytes."""
 
-    def without_win64(why):
+    def without_win64(why: str) -> None:
         if require_win64:
             sys.exit(f"cannot build win64: {why}")
         print(
@@ -182,7 +197,7 @@ def built_binaries(require_win64: bool, builds=(LINUX64, WIN64), debug_root=DIST
 
     if debug_root.exists():
         shutil.rmtree(debug_root)
-    entries = {}
+    entries: Entries = {}
     win64 = builds[-1]
     for p in builds:
         missing = p.missing_tools()

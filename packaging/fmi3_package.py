@@ -9,6 +9,7 @@ packaging/build_fmu.py and packaging/build_autopilot_fmu.py call `write` after t
 import json
 import pathlib
 import subprocess
+from collections.abc import Callable, Mapping
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 DIST3 = ROOT / "dist" / "fmi3"
@@ -45,7 +46,7 @@ def description(package: str) -> bytes:
     raise RuntimeError(f"cargo reported no build script output of {package}")
 
 
-def entries(package: str, fmi2_entries: dict) -> dict:
+def entries(package: str, fmi2_entries: Mapping[str, bytes]) -> dict[str, bytes]:
     """The FMI 3.0 FMU's entries from the FMI 2.0 FMU's (zip name -> bytes)."""
     out = {"modelDescription.xml": description(package)}
     for name, data in fmi2_entries.items():
@@ -58,7 +59,12 @@ def entries(package: str, fmi2_entries: dict) -> dict:
     return out
 
 
-def write(model: str, package: str, fmi2_entries: dict, write_zip) -> pathlib.Path:
+def write(
+    model: str,
+    package: str,
+    fmi2_entries: Mapping[str, bytes],
+    write_zip: Callable[[pathlib.Path, Mapping[str, bytes]], None],
+) -> pathlib.Path:
     """Writes dist/fmi3/<model>.fmu with `write_zip(path, entries)`; returns its path."""
     DIST3.mkdir(parents=True, exist_ok=True)
     fmu = DIST3 / f"{model}.fmu"

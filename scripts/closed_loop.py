@@ -21,8 +21,11 @@ import shutil
 import sys
 import tempfile
 import time
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 import system_descriptions as system
 
@@ -38,12 +41,14 @@ VEHICLE3 = DIST / "fmi3" / "HypersonicVehicle.fmu"
 AUTOPILOT3 = DIST / "fmi3" / "HypersonicAutopilot.fmu"
 #: The vehicle's default trim_altitude (85 000 ft), from which the altitude changes are counted.
 TRIM_ALTITUDE_M = 25908.0
+#: A master's run: time (s), altitude change from the trim altitude (m), Mach, per communication point.
+Run = tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]
 
 
 class Slave:
     """One FMU through fmpy's FMU2Slave, or FMU3Slave for an FMI 3.0 FMU, variables by name."""
 
-    def __init__(self, fmu, name):
+    def __init__(self, fmu: str | os.PathLike[str], name: str) -> None:
         from fmpy import extract, read_model_description
         from fmpy.fmi2 import FMU2Slave
         from fmpy.fmi3 import FMU3Slave
@@ -52,14 +57,14 @@ class Slave:
         self.fmi3 = md.fmiVersion.startswith("3")
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.dir = extract(str(fmu))
-        self.fmu = (FMU3Slave if self.fmi3 else FMU2Slave)(
+        self.fmu: Any = (FMU3Slave if self.fmi3 else FMU2Slave)(
             guid=md.guid, unzipDirectory=self.dir, instanceName=name, modelIdentifier=md.coSimulation.modelIdentifier
         )
         self.fmu.instantiate()
         if not self.fmi3:
             self.fmu.setupExperiment(startTime=0.0)
 
-    def initialize(self):
+    def initialize(self) -> None:
         """Initialization from t = 0 (FMI 3.0 takes the start time on entering it)."""
         if self.fmi3:
             self.fmu.enterInitializationMode(startTime=0.0)
@@ -67,10 +72,10 @@ class Slave:
             self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
 
-    def step(self, t, h):
+    def step(self, t: float, h: float) -> None:
         self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
 
-    def set(self, values: dict) -> None:
+    def set(self, values: Mapping[str, system.Setting]) -> None:
         reals = {k: v for k, v in values.items() if not isinstance(v, bool)}
         bools = {k: v for k, v in values.items() if isinstance(v, bool)}
         set_real = self.fmu.setFloat64 if self.fmi3 else self.fmu.setReal
@@ -79,7 +84,7 @@ class Slave:
         if bools:
             self.fmu.setBoolean([self.vr[k] for k in bools], list(bools.values()))
 
-    def get(self, names):
+    def get(self, names: Sequence[str]) -> dict[str, float]:
         get_real = self.fmu.getFloat64 if self.fmi3 else self.fmu.getReal
         return dict(zip(names, get_real([self.vr[n] for n in names])))
 
@@ -89,12 +94,13 @@ class Slave:
         shutil.rmtree(self.dir, ignore_errors=True)
 
 
-def settings(component: str) -> dict:
+def settings(component: str) -> dict[str, system.Setting]:
+    """The closed loop's settings of `component` ("vehicle" or "autopilot"), by variable."""
     trim = system.vehicle_trim(VEHICLE)
     return {n: v for (c, n), v in system.parameters(trim).items() if c == component}
 
 
-def builtin(seconds, step):
+def builtin(seconds: float, step: float) -> Run:
     """The vehicle alone, its built-in autopilot on, the climb commanded by its input."""
     v = Slave(VEHICLE, "vehicle")
     v.initialize()
@@ -108,7 +114,7 @@ def builtin(seconds, step):
     return _result(rows)
 
 
-def fmpy_loop(seconds, step, vehicle=VEHICLE, autopilot=AUTOPILOT):
+def fmpy_loop(seconds: float, step: float, vehicle: pathlib.Path = VEHICLE, autopilot: pathlib.Path = AUTOPILOT) -> Run:
     """A Jacobi master written on fmpy: read every output, write every input, step both (the
     FMI 2.0 FMUs, or the FMI 3.0 ones, `VEHICLE3` and `AUTOPILOT3`)."""
     v, a = Slave(vehicle, "vehicle"), Slave(autopilot, "autopilot")
@@ -131,7 +137,7 @@ def fmpy_loop(seconds, step, vehicle=VEHICLE, autopilot=AUTOPILOT):
     return _result(rows)
 
 
-def libcosim(seconds, step):
+def libcosim(seconds: float, step: float) -> Run:
     """libcosimpy on dist/OspSystemStructure.xml (its fixed-step algorithm, step from the file;
     libcosim counts time in nanoseconds and initializes on the first step)."""
     from libcosimpy.CosimExecution import CosimExecution
@@ -165,12 +171,12 @@ def libcosim(seconds, step):
     return _result(rows)
 
 
-def ecos(seconds, step):
+def ecos(seconds: float, step: float) -> Run:
     """ecospy on dist/HypersonicClosedLoop.ssp, stepped one step at a time (step_until
     accumulates time and stops one step short)."""
     from ecospy import EcosSimulation
 
-    rows = []
+    rows: list[tuple[float, float, float]] = []
     with EcosSimulation(ssp_path=str(SSP), step_size=step) as sim:
         sim.init(parameter_set=system.PARAMETER_SET)  # without it the SSP values are not set
         rows.append((0.0, sim.get_real("vehicle::altitude"), sim.get_real("vehicle::mach")))
@@ -181,7 +187,7 @@ def ecos(seconds, step):
     return _result(rows)
 
 
-def container(seconds, step):
+def container(seconds: float, step: float) -> Run:
     """fmucontainer -sequential (fmu-manipulation-toolbox) from scripts/system_descriptions.py's
     description, simulated by fmpy (the container is one FMU)."""
     import subprocess
@@ -211,7 +217,7 @@ def container(seconds, step):
     return _result([tuple(x) for x in r])
 
 
-def _result(rows):
+def _result(rows: Sequence[Sequence[float]]) -> Run:
     """(t, altitude change from the trim altitude in m, Mach)."""
     r = np.array(rows, dtype=float)
     if r[0, 1] == 0.0:
@@ -223,13 +229,13 @@ def _result(rows):
     return r[:, 0], r[:, 1] - TRIM_ALTITUDE_M, r[:, 2]
 
 
-def deviation(run, ref):
+def deviation(run: Run, ref: Run) -> float:
     """Largest altitude difference (m) of `run` from `ref`, `ref` interpolated to its times."""
     t, dh, _ = run
     return float(np.max(np.abs(dh - np.interp(t, ref[0], ref[1]))))
 
 
-MASTERS = {
+MASTERS: dict[str, Callable[[float, float], Run]] = {
     "built-in autopilot": builtin,
     "fmpy loop": fmpy_loop,
     "libcosimpy": libcosim,
@@ -251,7 +257,8 @@ def main() -> int:
     ap.add_argument("--plot", default=None)
     ap.add_argument("--summary", default=None, help="write the figures as a markdown table")
     args = ap.parse_args()
-    runs, walls = {}, {}
+    runs: dict[str, Run] = {}
+    walls: dict[str, list[float]] = {}
     for name, f in MASTERS.items():
         walls[name] = []
         for _ in range(args.repeat):
@@ -265,7 +272,7 @@ def main() -> int:
             f"max |Mach - 8| {np.max(np.abs(mach - 8.0)):.5f}"
         )
     ref = runs["built-in autopilot"]
-    half = {}
+    half: dict[str, Run] = {}
     if args.halve:
         half = {name: f(args.seconds, args.step / 2) for name, f in MASTERS.items()}
     for name, run in runs.items():
@@ -284,7 +291,9 @@ def main() -> int:
     return 0
 
 
-def summary(args, runs, half, pairs) -> str:
+def summary(
+    args: argparse.Namespace, runs: Mapping[str, Run], half: Mapping[str, Run], pairs: Sequence[tuple[str, str]]
+) -> str:
     """The figures of a run that do not depend on the machine, as markdown."""
     ref = runs["built-in autopilot"]
     h = args.step
@@ -312,7 +321,7 @@ def summary(args, runs, half, pairs) -> str:
     return "\n".join(lines) + "\n"
 
 
-def plot(runs, path) -> None:
+def plot(runs: Mapping[str, Run], path: str | os.PathLike[str]) -> None:
     import matplotlib
 
     matplotlib.use("Agg")

@@ -19,18 +19,24 @@ import json
 import os
 import subprocess
 import sys
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 import scipy.io
 import scipy.linalg
 
 ROOT = Path(__file__).resolve().parent.parent
 # Generalized eigenvalues larger than this (1/s) are the pencil's infinite ones.
 INFINITE_ZERO = 1e7
+#: One record of linear_model --json (a soak time's linear model), as parsed.
+Record = dict[str, Any]
+Matrix = npt.NDArray[np.float64]
 
 
-def tool_path():
+def tool_path() -> Path:
     """The release build of linear_model, built if missing."""
     target = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
     exe = target / "release" / "linear_model"
@@ -43,7 +49,7 @@ class ToolError(RuntimeError):
     """linear_model refused (no trim, envelope exit, bad option): its message."""
 
 
-def run(args):
+def run(args: Sequence[str]) -> list[Record]:
     """Runs linear_model with `args`; returns its records (one per soak time), with zeros added."""
     out = subprocess.run([str(tool_path()), "--json", *args], cwd=ROOT, capture_output=True, text=True)
     if out.returncode != 0:
@@ -51,7 +57,7 @@ def run(args):
     return [add_zeros(json.loads(line)) for line in out.stdout.splitlines() if line.strip()]
 
 
-def altitude_and_phugoid(poles) -> tuple[complex, tuple[complex, complex]]:
+def altitude_and_phugoid(poles: Iterable[complex | Sequence[float]]) -> tuple[complex, tuple[complex, complex]]:
     """The slow rigid-body modes by the one rule the tools share (scripts/phugoid.py,
     scripts/compare_table.py): of the eigenvalues (complex, or [re, im] pairs) the one nearest
     the origin is the altitude mode, the next two the phugoid (a complex pair, or two real roots
@@ -61,14 +67,15 @@ def altitude_and_phugoid(poles) -> tuple[complex, tuple[complex, complex]]:
     return ev[0], (ev[1], ev[2])
 
 
-def matrices(rec):
+def matrices(rec: Record) -> tuple[Matrix, ...]:
+    """A, B, C, D of `rec` as 2-D arrays."""
     return tuple(
         np.array(rec[k], dtype=float).reshape(-1, len(rec[s]))
         for k, s in (("A", "states"), ("B", "inputs"), ("C", "states"), ("D", "inputs"))
     )
 
 
-def transmission_zeros(a, b, c, d):
+def transmission_zeros(a: Matrix, b: Matrix, c: Matrix, d: Matrix) -> npt.NDArray[np.complex128]:
     """Finite transmission zeros of a square system: the generalized eigenvalues s of the
     Rosenbrock pencil [[A - sI, B], [C, D]] (Emami-Naeini and Van Dooren's formulation)."""
     n, m = b.shape
@@ -82,7 +89,9 @@ def transmission_zeros(a, b, c, d):
     return np.sort_complex(z)
 
 
-def subsystem(rec, inputs, outputs, gang=None):
+def subsystem(
+    rec: Record, inputs: Sequence[str], outputs: Sequence[str], gang: Mapping[str, float] | None = None
+) -> tuple[Matrix, Matrix, Matrix, Matrix]:
     """(A, B, C, D) from the named inputs to the named outputs; `gang` = {input: k} adds k times
     that input's column to the first input's (surfaces moved together by a fixed gain)."""
     a, b, c, d = matrices(rec)
@@ -96,7 +105,7 @@ def subsystem(rec, inputs, outputs, gang=None):
     return a, bs, c[iy, :], ds
 
 
-def zero_sets(rec, gang=None):
+def zero_sets(rec: Record, gang: Mapping[str, float] | None = None) -> dict[str, npt.NDArray[np.complex128]]:
     """The zero sets the tool reports, by name."""
     nz = next(y for y in rec["outputs"] if y.startswith("n_z"))
     pairs = {
@@ -108,18 +117,19 @@ def zero_sets(rec, gang=None):
     return {k: transmission_zeros(*subsystem(rec, u, y, gang)) for k, (u, y) in pairs.items()}
 
 
-def add_zeros(rec):
+def add_zeros(rec: Record) -> Record:
+    """`rec` with its transmission zeros (zero_sets) under "zeros"."""
     rec["zeros"] = {k: [{"re": z.real, "im": z.imag} for z in v] for k, v in zero_sets(rec).items()}
     return rec
 
 
-def write(rec, stem) -> None:
+def write(rec: Record, stem: Path) -> None:
     """NAME.json and NAME.mat."""
     stem.parent.mkdir(parents=True, exist_ok=True)
     stem.with_suffix(".json").write_text(json.dumps(rec, indent=1))
     a, b, c, d = matrices(rec)
 
-    def cells(names):
+    def cells(names: Sequence[str]) -> npt.NDArray[np.object_]:
         return np.array(names, dtype=object)
 
     mat = {

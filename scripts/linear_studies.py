@@ -22,6 +22,7 @@ import argparse
 import html
 import sys
 import time
+from collections.abc import Sequence
 from pathlib import Path
 
 import matplotlib
@@ -29,8 +30,13 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+import numpy.typing as npt
+from matplotlib.figure import Figure
 
 import linear_model as lm
+from linear_model import Record
+
+Complex = npt.NDArray[np.complex128]
 
 FT = 0.3048
 MODE_COLOURS = {
@@ -53,26 +59,28 @@ STATIONS_FT = list(range(0, 101, 5))
 CANARD_GAINS = np.round(np.linspace(-8.0, 1.0, 46), 3)
 
 
-def poles(rec, key="poles"):
+def poles(rec: Record, key: str = "poles") -> tuple[Complex, list[str]]:
+    """The poles under `key` of `rec` and their modes' names."""
     return np.array([p["re"] + 1j * p["im"] for p in rec[key]]), [p["mode"] for p in rec[key]]
 
 
-def zeros(rec, key):
+def zeros(rec: Record, key: str) -> Complex:
     return np.array([z["re"] + 1j * z["im"] for z in rec["zeros"][key]])
 
 
-def nz_key(rec):
+def nz_key(rec: Record) -> str:
     return next(k for k in rec["zeros"] if "n_z" in k)
 
 
-def save(fig, out, name):
+def save(fig: Figure, out: Path, name: str) -> str:
+    """Writes `fig` as out/name and closes it; returns `name`."""
     fig.tight_layout()
     fig.savefig(out / name, dpi=110, metadata={"Software": None})
     plt.close(fig)
     return name
 
 
-def pole_zero_map(base, out):
+def pole_zero_map(base: Record, out: Path) -> str:
     p, names = poles(base)
     zsets = [("elevator->gamma", "o", "C0"), ("elevator->h", "s", "C2"), (nz_key(base), "D", "C3")]
     fig, axes = plt.subplots(1, 4, figsize=(20, 5))
@@ -98,7 +106,7 @@ def pole_zero_map(base, out):
     return save(fig, out, "pole_zero_map.png")
 
 
-def proximity(rec):
+def proximity(rec: Record) -> str:
     """The surface actuators' natural frequency beside the first bending mode's (rad/s), the
     interaction between the structure and the control loop Doman (2007) warns of."""
     p, names = poles(rec)
@@ -117,13 +125,14 @@ def proximity(rec):
     )
 
 
-def frequency_response(rec, inp, outp, w):
+def frequency_response(rec: Record, inp: str, outp: str, w: npt.NDArray[np.float64]) -> Complex:
+    """The frequency response from input `inp` to output `outp` at the frequencies `w` (rad/s)."""
     a, b, c, d = lm.subsystem(rec, [inp], [outp])
     n = a.shape[0]
     return np.array([(c @ np.linalg.solve(1j * wk * np.eye(n) - a, b) + d)[0, 0] for wk in w])
 
 
-def bode(base, out):
+def bode(base: Record, out: Path) -> str:
     w = np.logspace(-3, 2.5, 1200)
     nz = next(y for y in base["outputs"] if y.startswith("n_z"))
     fig, axes = plt.subplots(2, 2, figsize=(12, 7), sharex=True)
@@ -139,8 +148,10 @@ def bode(base, out):
     return save(fig, out, "bode.png")
 
 
-def stiffness(out):
-    recs, failed = {}, {}
+def stiffness(out: Path) -> tuple[str, dict[float, Record], Record, dict[float, str]]:
+    """The stiffness figure, the linear model at each scale, the rigid limit's and the scales refused."""
+    recs: dict[float, Record] = {}
+    failed: dict[float, str] = {}
     for k in STIFFNESS_SCALES:
         try:
             recs[k] = lm.run(["--stiffness-scale", str(k)])[0]
@@ -181,7 +192,8 @@ def stiffness(out):
     return save(fig, out, "stiffness.png"), recs, rigid, failed
 
 
-def piston(out):
+def piston(out: Path) -> tuple[str, dict[int, Record], dict[int, str]]:
+    """The piston-theory figure, the linear model of each order and the orders' names."""
     labels = {0: "quasi-steady", 1: "linear piston theory", 3: "third-order piston theory"}
     recs = {o: lm.run(["--piston", str(o)])[0] for o in labels}
     fig, axes = plt.subplots(1, 2, figsize=(12, 5))
@@ -201,7 +213,10 @@ def piston(out):
     return save(fig, out, "piston_theory.png"), recs, labels
 
 
-def evolution(out, recs, xs, xlabel, name, title):
+def evolution(
+    out: Path, recs: Sequence[Record], xs: Sequence[float] | npt.NDArray[np.float64], xlabel: str, name: str, title: str
+) -> str:
+    """The figure of frequencies and poles of `recs` against `xs`."""
     fig, axes = plt.subplots(1, 3, figsize=(16, 4.5))
     om = np.array([r["omega_rad_s"] for r in recs])
     for i in range(om.shape[1]):
@@ -222,19 +237,20 @@ def evolution(out, recs, xs, xlabel, name, title):
     return save(fig, out, name)
 
 
-def station_zero(out):
+def station_zero(out: Path) -> tuple[str, list[tuple[int, complex]]]:
+    """The figure of the n_z zeros by station, and each station's lowest right-half-plane zero."""
     rec = lm.run(["--stations-ft", ",".join(str(s) for s in STATIONS_FT)])[0]
     fig, ax = plt.subplots(figsize=(8, 5))
-    lowest = []
+    lowest: list[complex] = []
     for s_ft, y in zip(STATIONS_FT, [y for y in rec["outputs"] if y.startswith("n_z")]):
         z = lm.transmission_zeros(*lm.subsystem(rec, ["elevator"], [y]))
         real = z[np.abs(z.imag) < 1e-9].real
         ax.plot([s_ft] * len(real), real, "k.", ms=4)
         rhp = z[(z.real > 0) & (np.abs(z) > 0.1)]
         lowest.append(rhp[np.argmin(np.abs(rhp))] if len(rhp) else np.nan)
-    lowest = np.array(lowest)
-    ax.plot(STATIONS_FT, lowest.real, "o-", color="C3", label="lowest-frequency RHP zero: real part")
-    ax.plot(STATIONS_FT, np.abs(lowest.imag), "s--", color="C0", mfc="none", label="... |imaginary part|")
+    lowest_z = np.array(lowest)
+    ax.plot(STATIONS_FT, lowest_z.real, "o-", color="C3", label="lowest-frequency RHP zero: real part")
+    ax.plot(STATIONS_FT, np.abs(lowest_z.imag), "s--", color="C0", mfc="none", label="... |imaginary part|")
     cg = 55.0
     ax.axvline(cg, color="gray", ls=":", label="cg (55 ft)")
     ax.set(
@@ -245,13 +261,14 @@ def station_zero(out):
     )
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    return save(fig, out, "nz_zero_vs_station.png"), list(zip(STATIONS_FT, lowest))
+    return save(fig, out, "nz_zero_vs_station.png"), list(zip(STATIONS_FT, lowest_z))
 
 
-def canard(out):
+def canard(out: Path) -> tuple[str, list[tuple[float, complex | None]]]:
+    """The canard figure, and per gain the right-half-plane zero nearest the origin (None: none)."""
     rec = lm.run(["--canard"])[0]
     fig, ax = plt.subplots(figsize=(8, 5))
-    rows = []
+    rows: list[tuple[float, complex | None]] = []
     for k in CANARD_GAINS:
         z = lm.transmission_zeros(*lm.subsystem(rec, ["elevator"], ["gamma"], gang={"canard": k}))
         z = z[np.abs(z) > 1e-3]
@@ -283,11 +300,11 @@ def canard(out):
     return save(fig, out, "canard_gang.png"), rows
 
 
-def fmt_c(z) -> str:
+def fmt_c(z: complex) -> str:
     return f"{z.real:+.4g}" if abs(z.imag) < 1e-12 else f"{z.real:+.4g} &plusmn; {abs(z.imag):.4g}j"
 
 
-def table_poles(rec):
+def table_poles(rec: Record) -> str:
     p, names = poles(rec)
     rows = [(n, z, -z.real / abs(z) if abs(z) else float("nan")) for z, n in zip(p, names) if z.imag >= 0]
     return "".join(f"<tr><td>{html.escape(n)}</td><td>{fmt_c(z)}</td><td>{zeta:.4f}</td></tr>" for n, z, zeta in rows)

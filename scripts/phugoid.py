@@ -20,9 +20,12 @@ physics set beside the one of the published control-oriented curve fit, entry by
 import argparse
 import json
 import math
+from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 import linear_model
 import published_trim as pt
@@ -43,9 +46,10 @@ TRIM = dict(
     V=pt.VELOCITY_FT_S, alpha=math.radians(pt.ALPHA_DEG), de=math.radians(pt.ELEVATOR_DEG), phi=pt.EQUIVALENCE_RATIO
 )
 STATES = ["V", "gamma", "h", "alpha", "Q"]
+Array = npt.NDArray[np.float64]
 
 
-def us76_dlnrho_dh_per_ft(h_ft):
+def us76_dlnrho_dh_per_ft(h_ft: float) -> float:
     """d(ln rho)/dh of the US 1976 atmosphere in its 20-32 km layer (lapse +1 K/km from 216.65 K
     at 20 km geopotential): -(1 + g0 M / (R* L)) L / T, per ft."""
     r0 = 6_356_766.0  # m, US76 effective earth radius for geopotential height
@@ -57,7 +61,7 @@ def us76_dlnrho_dh_per_ft(h_ft):
     return -(1.0 + g0_over_r_lapse) * lapse / t * FT
 
 
-def fit_derivatives(x, u, dlnrho):
+def fit_derivatives(x: Array, u: Sequence[float], dlnrho: float) -> Array:
     """State derivatives of the published fit over a spherical earth (English units)."""
     v, gam, h, alpha, q = x
     de, phi = u
@@ -82,7 +86,8 @@ def fit_derivatives(x, u, dlnrho):
     return np.array([v_dot, gam_dot, v * math.sin(gam), q - gam_dot, moment / I_YY])
 
 
-def jacobian(f, x0, rel=1e-6):
+def jacobian(f: Callable[[Array], Array], x0: Array, rel: float = 1e-6) -> Array:
+    """df/dx at x0 by central differences (relative step `rel`)."""
     n = len(x0)
     a = np.zeros((n, n))
     for j in range(n):
@@ -94,14 +99,15 @@ def jacobian(f, x0, rel=1e-6):
     return a
 
 
-def fit_model(dlnrho):
+def fit_model(dlnrho: float) -> tuple[Array, Array]:
+    """The published fit's Jacobian at its trim and its derivatives there (the trim residual)."""
     x0 = np.array([TRIM["V"], 0.0, H_0, TRIM["alpha"], 0.0])
     u = (TRIM["de"], TRIM["phi"])
     residual = fit_derivatives(x0, u, dlnrho)
     return jacobian(lambda x: fit_derivatives(x, u, dlnrho), x0), residual
 
 
-def ours_rigid(args):
+def ours_rigid(args: argparse.Namespace) -> tuple[Array, Array, dict[str, Any]]:
     """This model's rigid block in ft units, bending modes residualized."""
     extra = ["--altitude-ft", str(H_0)]
     if args.velocity_ft_s:
@@ -124,13 +130,13 @@ def ours_rigid(args):
     return np.diag(scale) @ cond @ np.diag(1 / scale), a_rr, rec
 
 
-def phugoid(a):
+def phugoid(a: Array) -> tuple[complex, tuple[complex, complex]]:
     """The altitude root and the phugoid of the rigid-body matrix `a`
     (linear_model.altitude_and_phugoid's rule)."""
     return linear_model.altitude_and_phugoid(complex(z) for z in np.linalg.eigvals(a))
 
 
-def fmt(z) -> str:
+def fmt(z: complex) -> str:
     return f"{z.real:+.3e}{z.imag:+.4f}j" if abs(z.imag) > 0 else f"{z.real:+.3e}"
 
 

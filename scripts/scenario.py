@@ -8,11 +8,15 @@ Writes out/default_scenario.csv and out/default_scenario.png.
 """
 
 import argparse
+import os
 import pathlib
 import sys
 import xml.etree.ElementTree as ET
+from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
@@ -24,7 +28,8 @@ DOUBLET_AMPLITUDE_RAD = np.deg2rad(1.0)
 
 def fmu_inputs(xml: pathlib.Path = ROOT / "modelDescription.xml") -> list[str]:
     """The names of the FMU's inputs (causality="input"), in the XML's order."""
-    return [v.get("name") for v in ET.parse(xml).getroot().iter("ScalarVariable") if v.get("causality") == "input"]
+    # "name" is a required attribute of a ScalarVariable (FMI 2.0 schema).
+    return [v.attrib["name"] for v in ET.parse(xml).getroot().iter("ScalarVariable") if v.get("causality") == "input"]
 
 
 #: Every input of the FMU (all zero but the doublet), read from modelDescription.xml.
@@ -57,14 +62,15 @@ REFERENCE_OUTPUTS = [
 ]
 
 
-def default_experiment(fmu):
+def default_experiment(fmu: str | os.PathLike[str]) -> tuple[float, float, float]:
+    """The FMU's default experiment: start time, stop time and step size (s)."""
     from fmpy import read_model_description
 
     de = read_model_description(str(fmu)).defaultExperiment
     return float(de.startTime), float(de.stopTime), float(de.stepSize)
 
 
-def doublet_input(start, stop):
+def doublet_input(start: float, stop: float) -> npt.NDArray[np.void]:
     """Input table for fmpy: piecewise-constant doublet (repeated times make the steps sharp)."""
     t1, t2, t3 = DOUBLET_START_S, DOUBLET_START_S + DOUBLET_WIDTH_S, DOUBLET_START_S + 2 * DOUBLET_WIDTH_S
     a = DOUBLET_AMPLITUDE_RAD
@@ -76,7 +82,9 @@ def doublet_input(start, stop):
     return table
 
 
-def simulate(fmu, step=None, **kwargs):
+def simulate(
+    fmu: str | os.PathLike[str], step: float | None = None, **kwargs: Any
+) -> tuple[npt.NDArray[np.void], npt.NDArray[np.void], dict[str, float]]:
     """Runs the default scenario (communication step `step`, default: the default experiment's);
     returns (result, input table, reference options)."""
     from fmpy import simulate_fmu
@@ -98,7 +106,7 @@ def simulate(fmu, step=None, **kwargs):
     return result, inputs, opts
 
 
-def to_csv(table, names):
+def to_csv(table: npt.NDArray[np.void], names: Sequence[str]) -> str:
     """CSV text with a time column and the named columns (cross-check format)."""
     cols = ["time"] + [n for n in names if n != "time"]
     lines = [",".join(f'"{c}"' for c in cols)]
@@ -107,14 +115,14 @@ def to_csv(table, names):
     return "\n".join(lines) + "\n"
 
 
-def plot(result, path) -> None:
+def plot(result: npt.NDArray[np.void], path: str | os.PathLike[str]) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     t = result["time"]
-    panels = [
+    panels: list[tuple[str, Callable[[npt.NDArray[np.float64]], npt.NDArray[np.float64]], str]] = [
         ("elevator", np.rad2deg, "elevator (deg)"),
         ("alpha", np.rad2deg, "alpha (deg)"),
         ("pitch_rate", np.rad2deg, "pitch rate (deg/s)"),
@@ -137,7 +145,7 @@ def plot(result, path) -> None:
     fig.savefig(path, dpi=90)
 
 
-def main() -> None:
+def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("fmu", nargs="?", default=str(ROOT / "dist" / "HypersonicVehicle.fmu"))
     ap.add_argument("--out", default=str(ROOT / "out"))
@@ -153,6 +161,7 @@ def main() -> None:
         f"alpha {np.rad2deg(last['alpha']):.4f} deg"
     )
     print(f"wrote {out / 'default_scenario.csv'} and {out / 'default_scenario.png'}")
+    return 0
 
 
 if __name__ == "__main__":

@@ -10,6 +10,7 @@ The autopilot's reference values are the vehicle's trim at its default condition
 vehicle FMU (trim_alpha, trim_velocity, and the parameter trim_altitude).
 """
 
+import os
 import pathlib
 import shutil
 import zipfile
@@ -24,9 +25,13 @@ PARAMETER_SET = "closed_loop"
 #: (vehicle output, autopilot input) and (autopilot output, vehicle input), same names.
 MEASURED = ["alpha", "pitch_rate", "flight_path_angle", "altitude", "velocity"]
 CONTROLS = ["delta_elevator", "delta_equivalence_ratio"]
+#: The vehicle's trim as the autopilot's references: alpha (rad), velocity (m/s), altitude (m).
+Trim = dict[str, float]
+#: A setting's value: a Real or a Boolean start value.
+Setting = float | bool
 
 
-def vehicle_trim(vehicle_fmu) -> dict:
+def vehicle_trim(vehicle_fmu: str | os.PathLike[str]) -> Trim:
     """The vehicle's trim at its default condition (one initialization through fmpy)."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
@@ -51,7 +56,7 @@ def vehicle_trim(vehicle_fmu) -> dict:
     return {"alpha": alpha, "velocity": velocity, "altitude": float(start["trim_altitude"])}
 
 
-def parameters(trim: dict) -> dict:
+def parameters(trim: Trim) -> dict[tuple[str, str], Setting]:
     """(component, variable) -> value of the closed loop's settings."""
     return {
         ("vehicle", "sas_enabled"): False,
@@ -62,7 +67,7 @@ def parameters(trim: dict) -> dict:
     }
 
 
-def connections():
+def connections() -> list[tuple[str, str, str, str]]:
     """(start component, start variable, end component, end variable)."""
     return [("vehicle", n, "autopilot", n) for n in MEASURED] + [("autopilot", n, "vehicle", n) for n in CONTROLS]
 
@@ -94,11 +99,11 @@ def omsimulator_annotation() -> str:
 """
 
 
-def _value(v) -> str:
+def _value(v: Setting) -> str:
     return ("true" if v else "false") if isinstance(v, bool) else repr(float(v))
 
 
-def ssd(trim: dict) -> str:
+def ssd(trim: Trim) -> str:
     """SystemStructure.ssd (SSP 1.0)."""
     params = parameters(trim)
     kinds = {("vehicle", n): "output" for n in MEASURED}
@@ -152,7 +157,7 @@ def ssd(trim: dict) -> str:
 """
 
 
-def osp(trim: dict) -> str:
+def osp(trim: Trim) -> str:
     """OspSystemStructure.xml (OSP 0.1, as libcosim reads it), FMUs in the same directory."""
     params = parameters(trim)
     sims = []
@@ -189,7 +194,7 @@ def osp(trim: dict) -> str:
 """
 
 
-def write_all(vehicle_fmu: pathlib.Path, autopilot_fmu: pathlib.Path):
+def write_all(vehicle_fmu: pathlib.Path, autopilot_fmu: pathlib.Path) -> list[pathlib.Path]:
     """Writes the SSP archive and the OSP structure beside the FMUs; returns their paths."""
     dist = autopilot_fmu.parent
     trim = vehicle_trim(vehicle_fmu)
@@ -205,7 +210,7 @@ def write_all(vehicle_fmu: pathlib.Path, autopilot_fmu: pathlib.Path):
     return [ssp, structure]
 
 
-def container_csv(trim: dict) -> str:
+def container_csv(trim: Trim) -> str:
     """The description fmucontainer (fmu-manipulation-toolbox) reads: the two FMUs, the links,
     the start values, and the vehicle's altitude and Mach number as the container's outputs."""
     fmus = {"vehicle": "HypersonicVehicle.fmu", "autopilot": "HypersonicAutopilot.fmu"}
