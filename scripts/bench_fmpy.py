@@ -16,6 +16,7 @@ import shutil
 import statistics
 import tempfile
 import time
+from collections.abc import Callable
 
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Slave
@@ -25,7 +26,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 STEPS_PER_RUN = 1000
 
 
-def per_call(n, call):
+def per_call(n: int, call: Callable[[], object]) -> float:
     """Median over batches of the wall time per call (s)."""
     times = []
     for _ in range(5):

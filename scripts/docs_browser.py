@@ -20,6 +20,7 @@ import sys
 import tempfile
 import time
 import urllib.request
+from typing import Any
 
 from websockets.sync.client import connect
 
@@ -52,7 +53,7 @@ def chromium() -> str:
 class Browser:
     """One headless Chromium with one page, driven over the DevTools protocol."""
 
-    def __init__(self):
+    def __init__(self) -> None:
         self.profile = tempfile.mkdtemp(prefix="docs-browser-")
         self.proc = subprocess.Popen(
             [chromium(), *FLAGS, f"--user-data-dir={self.profile}", "about:blank"],
@@ -72,12 +73,14 @@ class Browser:
         self._connection = connect(page["webSocketDebuggerUrl"], max_size=None)
         self.ws = self._connection.__enter__()
         self.next_id = 0
-        self.events = []
+        #: DevTools messages received while waiting for a reply (JSON objects).
+        self.events: list[dict[str, Any]] = []
         for domain in ("Page", "Runtime", "Log", "Network"):
             self.call(f"{domain}.enable")
         self.call("Emulation.setDeviceMetricsOverride", width=1280, height=900, deviceScaleFactor=1, mobile=False)
 
-    def call(self, method, **params):
+    def call(self, method: str, **params: object) -> dict[str, Any]:
+        """Sends the DevTools command `method`; returns its result (events meanwhile kept)."""
         self.next_id += 1
         my_id = self.next_id
         self.ws.send(json.dumps({"id": my_id, "method": method, "params": params}))
@@ -89,7 +92,7 @@ class Browser:
                 return msg.get("result", {})
             self.events.append(msg)
 
-    def drain(self, until_event=None, settle=SETTLE_S):
+    def drain(self, until_event: str | None = None, settle: float = SETTLE_S) -> bool:
         """Collects events until `until_event` arrives (then `settle` more seconds)."""
         deadline = time.monotonic() + PAGE_TIMEOUT_S
         seen = until_event is None or any(e.get("method") == until_event for e in self.events)
@@ -108,11 +111,11 @@ class Browser:
                 seen = True
                 settle_end = time.monotonic() + settle
 
-    def open(self, url) -> list:
+    def open(self, url: str) -> list[str]:
         """Loads `url`; returns the problems it showed."""
         self.events = []
         result = self.call("Page.navigate", url=url)
-        problems = []
+        problems: list[str] = []
         if result.get("errorText"):
             problems.append(f"navigation failed: {result['errorText']}")
         if not self.drain("Page.loadEventFired"):

@@ -16,6 +16,7 @@ import html.parser
 import pathlib
 import sys
 import urllib.parse
+from collections.abc import Sequence
 
 EXTERNAL = ("http:", "https:", "//")
 IGNORED = ("mailto:", "data:", "javascript:")
@@ -24,22 +25,22 @@ IGNORED = ("mailto:", "data:", "javascript:")
 class Page(html.parser.HTMLParser):
     """The ids of one page and the references it makes: (tag, attribute, value)."""
 
-    def __init__(self):
+    def __init__(self) -> None:
         super().__init__(convert_charrefs=True)
-        self.ids = set()
-        self.refs = []
+        self.ids: set[str] = set()
+        self.refs: list[tuple[str, str, str]] = []
 
-    def handle_starttag(self, tag, attrs) -> None:
+    def handle_starttag(self, tag: str, attrs: list[tuple[str, str | None]]) -> None:
         a = dict(attrs)
-        if a.get("id"):
-            self.ids.add(a["id"])
-        if tag == "a" and a.get("name"):
-            self.ids.add(a["name"])
+        if ident := a.get("id"):
+            self.ids.add(ident)
+        if tag == "a" and (name := a.get("name")):
+            self.ids.add(name)
         for attr in ("href", "src"):
-            if a.get(attr) is not None:
-                self.refs.append((tag, attr, a[attr].strip()))
-        if a.get("srcset"):
-            for part in a["srcset"].split(","):
+            if (value := a.get(attr)) is not None:
+                self.refs.append((tag, attr, value.strip()))
+        if srcset := a.get("srcset"):
+            for part in srcset.split(","):
                 if part.strip():
                     self.refs.append((tag, "srcset", part.split()[0]))
 
@@ -50,10 +51,11 @@ def parse(path: pathlib.Path) -> Page:
     return p
 
 
-def check(folder: pathlib.Path) -> list:
+def check(folder: pathlib.Path) -> list[str]:
+    """The problems of the pages under `folder`, one line each."""
     folder = folder.resolve()
     pages = {p.resolve(): parse(p) for p in sorted(folder.rglob("*.html"))}
-    problems = []
+    problems: list[str] = []
     if not pages:
         return [f"{folder}: no HTML page"]
     for path, page in pages.items():
@@ -85,11 +87,11 @@ def check(folder: pathlib.Path) -> list:
     return problems
 
 
-def main(argv) -> int:
+def main(argv: Sequence[str]) -> int:
     if not argv:
         print(__doc__, file=sys.stderr)
         return 2
-    problems = []
+    problems: list[str] = []
     for f in argv:
         found = check(pathlib.Path(f))
         print(f"{f}: {len(list(pathlib.Path(f).rglob('*.html')))} pages, {len(found)} broken links or network loads")

@@ -20,31 +20,42 @@ import json
 import pathlib
 import re
 import xml.etree.ElementTree as ET
+from collections.abc import Iterable, Sequence
+from typing import Any
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 OUT = ROOT / "docs" / "manual" / "generated"
 
 
-def cell(text) -> str:
+def cell(text: object) -> str:
     """Text safe inside one Markdown table cell."""
     return str(text).replace("\\", "\\\\").replace("|", "\\|").replace("\n", " ").strip()
 
 
-def code(text) -> str:
+def code(text: object) -> str:
     return f"`{text}`" if text not in ("", None) else ""
+
+
+def _child(element: ET.Element, tag: str) -> ET.Element:
+    """The first child `tag` of `element`, which the FMI 2.0 schema requires."""
+    child = element.find(tag)
+    if child is None:
+        raise ValueError(f"modelDescription.xml: <{element.tag}> has no <{tag}>")
+    return child
 
 
 def interface_reference(xml_path: pathlib.Path) -> str:
     md = ET.parse(xml_path).getroot()
-    variables = list(md.find("ModelVariables"))
-    names = [sv.get("name") for sv in variables]
-    depends = {}
-    for unknown in md.find("ModelStructure").find("Outputs"):
+    variables = list(_child(md, "ModelVariables"))
+    # name, index and a unit's name are required attributes (FMI 2.0 schema).
+    names = [sv.attrib["name"] for sv in variables]
+    depends: dict[int, list[str]] = {}
+    for unknown in _child(_child(md, "ModelStructure"), "Outputs"):
         deps = (unknown.get("dependencies") or "").split()
-        depends[int(unknown.get("index"))] = [names[int(i) - 1] for i in deps]
-    display = {u.get("name"): [d.get("name") for d in u.iter("DisplayUnit")] for u in md.iter("Unit")}
-    de = md.find("DefaultExperiment")
-    cs = md.find("CoSimulation")
+        depends[int(unknown.attrib["index"])] = [names[int(i) - 1] for i in deps]
+    display = {u.attrib["name"]: [d.attrib["name"] for d in u.iter("DisplayUnit")] for u in md.iter("Unit")}
+    de = _child(md, "DefaultExperiment")
+    cs = _child(md, "CoSimulation")
     lines = [
         "# Interface reference",
         "",
@@ -72,7 +83,7 @@ def interface_reference(xml_path: pathlib.Path) -> str:
     ]
     for unit, shown in display.items():
         lines.append(f"| {code(unit)} | {cell(', '.join(shown))} |")
-    groups = {}
+    groups: dict[str, list[tuple[int, ET.Element]]] = {}
     for i, sv in enumerate(variables, start=1):
         groups.setdefault(sv.get("causality", "local"), []).append((i, sv))
     titles = {
@@ -114,13 +125,14 @@ def interface_reference(xml_path: pathlib.Path) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _value(v) -> str:
+def _value(v: object) -> str:
     if isinstance(v, list) and all(not isinstance(x, (dict, list)) for x in v):
         return code(", ".join(json.dumps(x) for x in v))
     return code(json.dumps(v))
 
 
-def _section(lines, title, level, body: dict):
+def _section(lines: list[str], title: str, level: int, body: dict[str, Any]) -> None:
+    """Appends the section `title` of a configuration (its keys, then its sub-sections) to `lines`."""
     lines += ["", "#" * level + f" {title}", ""]
     if "about" in body:
         lines += [cell(body["about"]), ""]
@@ -167,7 +179,7 @@ def _section(lines, title, level, body: dict):
                 _section(lines, f"{title}.{k}[{j}] ({label})", min(level + 1, 4), item)
 
 
-def configuration_reference(paths) -> str:
+def configuration_reference(paths: Iterable[pathlib.Path]) -> str:
     lines = [
         "# Configuration reference",
         "",
@@ -194,9 +206,10 @@ def configuration_reference(paths) -> str:
 TEST_FN = re.compile(r"^\s*(?:pub\s+)?fn\s+((?:ref|analytic)_\w+)\s*\(")
 
 
-def _doc_before(lines, i) -> str:
+def _doc_before(lines: Sequence[str], i: int) -> str:
     """The `///` doc comment above line i (attributes skipped), joined, first sentence."""
-    j, doc = i - 1, []
+    j = i - 1
+    doc: list[str] = []
     while j >= 0 and lines[j].strip().startswith("#["):
         j -= 1
     while j >= 0 and lines[j].strip().startswith("///"):

@@ -12,11 +12,14 @@ with your own, or connect your controller FMU the same way.
 """
 
 import argparse
+import os
 import pathlib
 import shutil
 import sys
+from collections.abc import Mapping
 
 import numpy as np
+import numpy.typing as npt
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
@@ -27,7 +30,14 @@ H_INTEGRATOR_BAND_M = 10.0  # conditional integration, as the FMU's autopilot
 CLIMB_FT = 100.0
 
 
-def controller(y, trim, integ, h_cmd, v_cmd, dt):
+def controller(
+    y: Mapping[str, float],
+    trim: Mapping[str, float],
+    integ: dict[str, float],
+    h_cmd: float,
+    v_cmd: float,
+    dt: float,
+) -> tuple[float, float]:
     """Increments on the trim controls from the measured outputs `y`; updates `integ`."""
     h_err, v_err = h_cmd - y["altitude"], v_cmd - y["velocity"]
     integ["h"] += np.clip(h_err, -H_INTEGRATOR_BAND_M, H_INTEGRATOR_BAND_M) * dt
@@ -42,7 +52,11 @@ def controller(y, trim, integ, h_cmd, v_cmd, dt):
     return d_elevator, d_phi
 
 
-def run(fmu, seconds, dt=0.01):
+def run(
+    fmu: str | os.PathLike[str], seconds: float, dt: float = 0.01
+) -> tuple[npt.NDArray[np.float64], list[str], float]:
+    """The closed loop for `seconds` at step `dt`: rows of time and the outputs `names`, the
+    names, and the altitude command (m)."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
 

@@ -10,6 +10,7 @@ Without arguments it plots `docs/cruise_2h.csv` (the manual's cruise command wri
 
 import argparse
 import pathlib
+from collections.abc import Sequence
 
 import matplotlib
 import numpy as np
@@ -18,7 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 
-def parse_args(argv=None) -> argparse.Namespace:
+def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
     """The CSV, the figure and its title; exits with the usage and status 2 on bad input."""
     p = argparse.ArgumentParser(description="Plots a cruise CSV of the cruise example.")
     p.add_argument(
@@ -37,7 +38,7 @@ def parse_args(argv=None) -> argparse.Namespace:
     return args
 
 
-def main(argv=None) -> None:
+def main(argv: Sequence[str] | None = None) -> None:
     args = parse_args(argv)
     src, dst, title = args.src, args.dst, args.title
     d = np.genfromtxt(src, delimiter=",", names=True)

@@ -34,7 +34,7 @@ EXPENSIVE = {
 FIELDS = ("command", "commit", "date", "machine", "load average")
 
 
-def git(*args) -> str:
+def git(*args: str) -> str:
     return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True).stdout.strip()
 
 
@@ -71,7 +71,8 @@ def write(path: pathlib.Path, command: str, started_load: str | None) -> None:
     path.write_text("".join(f"{k}: {values[k]}\n" for k in FIELDS))
 
 
-def read(path: pathlib.Path) -> dict:
+def read(path: pathlib.Path) -> dict[str, str]:
+    """The fields of a provenance file, by name."""
     out = {}
     for line in path.read_text().splitlines():
         if ":" in line:
@@ -81,7 +82,7 @@ def read(path: pathlib.Path) -> dict:
 
 
 def check() -> int:
-    problems = []
+    problems: list[str] = []
     for figure, prov in EXPENSIVE.items():
         if not (ROOT / figure).exists():
             problems.append(f"{figure}: missing")
@@ -93,8 +94,8 @@ def check() -> int:
         missing = [f for f in FIELDS if not read(p).get(f)]
         if missing:
             problems.append(f"{prov}: no {', '.join(missing)}")
-    for p in problems:
-        print(p)
+    for problem in problems:
+        print(problem)
     print(f"{len(EXPENSIVE)} expensive figures, {len(problems)} without complete provenance")
     return 1 if problems else 0
 

@@ -7,6 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup_venv.sh
 echo "== ruff check and format (Python lint and layout, pyproject.toml)"; .venv/bin/ruff check . && .venv/bin/ruff format --check .
+echo "== mypy (type check of the Python side, pyproject.toml [tool.mypy])"; .venv/bin/mypy
 echo "== cargo fmt --check"; cargo fmt --check
 echo "== cargo clippy"; cargo clippy --workspace --all-targets -- -D warnings
 echo "== cargo test"; cargo test --workspace

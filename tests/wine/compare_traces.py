@@ -14,6 +14,7 @@ the Linux run, so that a variable passing through zero is not judged by its valu
 
 import sys
 import xml.etree.ElementTree as ET
+from collections.abc import Sequence
 
 #: The agreement asked for: 1e-9 relative. Round-off of one libm call is about
 #: 1e-16; the margin allows its growth through 300 steps of an unstable-but-augmented plant.
@@ -26,27 +27,32 @@ REL_TOL = 1e-9
 BOUNDED = {"trim_residual": 1e-10}
 
 
-def real_variables(xml_path):
+def real_variables(xml_path: str) -> list[tuple[str, str]]:
+    """(name, value reference) of every Real variable, in document order (both attributes are
+    required by the FMI 2.0 schema)."""
     root = ET.parse(xml_path).getroot()
     return [
-        (sv.get("name"), sv.get("valueReference")) for sv in root.iter("ScalarVariable") if sv.find("Real") is not None
+        (sv.attrib["name"], sv.attrib["valueReference"])
+        for sv in root.iter("ScalarVariable")
+        if sv.find("Real") is not None
     ]
 
 
-def read(path):
+def read(path: str) -> list[list[float]]:
     rows = [[float(x) for x in line.split()] for line in open(path) if line.strip()]
     if not rows:
         sys.exit(f"{path}: no rows")
     return rows
 
 
-def compare(xml_path, linux_path, wine_path):
+def compare(xml_path: str, linux_path: str, wine_path: str) -> int:
     names = ["time"] + [n for n, _ in real_variables(xml_path)]
     linux, wine = read(linux_path), read(wine_path)
     if len(linux) != len(wine):
         print(f"FAILED: {len(linux)} rows from linux64, {len(wine)} from win64")
         return 1
-    worst, bad = [], []
+    worst: list[tuple[float, float, str]] = []
+    bad: list[str] = []
     for j, name in enumerate(names):
         a = [r[j] for r in linux]
         b = [r[j] for r in wine]
@@ -76,7 +82,7 @@ def compare(xml_path, linux_path, wine_path):
     return 0
 
 
-def main(argv):
+def main(argv: Sequence[str]) -> int:
     if len(argv) == 3 and argv[1] == "vrs":
         root = ET.parse(argv[2]).getroot()
         elevator = next(
