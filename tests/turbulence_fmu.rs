@@ -300,3 +300,42 @@ fn regress_tunable_turbulence_starts_afresh_at_the_change() {
     switch_on(&other, 10);
     assert_ne!(record(&mut other, 0.01, 100), reference);
 }
+
+/// A retune leaves no derivative kept from the air before it: after a calm 0.5 s, seed 9 at
+/// 3 m/s switched on and flown for 0.2 s gives the flight, to the bit at every step, of the same
+/// instance saved and restored right after the change (the restore evaluates the first stage
+/// afresh under the new turbulence). A first stage kept from the calm air would start the
+/// first step after the change with the wrong derivative (checked: it fails when the
+/// turbulence is left out of the kept derivative's key).
+#[test]
+fn regress_retune_refuses_the_first_stage_kept_from_the_calm_air() {
+    let flight = [
+        fmu::vr("alpha"),
+        fmu::vr("altitude"),
+        fmu::vr("pitch_rate"),
+        fmu::vr("eta_1"),
+    ];
+    let fly = |restore: bool| {
+        let mut f = turbulent(9, 0.0, 7);
+        for _ in 0..50 {
+            assert_eq!(f.step(0.01), OK, "{}", f.log_text());
+        }
+        assert_eq!(f.set_integer(&[fmu::vr("turbulence_seed")], &[9]), OK);
+        assert_eq!(f.set_real(&[fmu::vr("turbulence_intensity")], &[3.0]), OK);
+        if restore {
+            let (s, st) = f.get_state();
+            assert_eq!(s, OK);
+            assert_eq!(f.set_state(st), OK, "{}", f.log_text());
+            assert_eq!(f.free_state(st), OK);
+        }
+        (0..20)
+            .map(|_| {
+                assert_eq!(f.step(0.01), OK, "{}", f.log_text());
+                let (s, v) = f.get_real(&flight);
+                assert_eq!(s, OK);
+                v.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+            })
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(fly(false), fly(true));
+}

@@ -61,6 +61,17 @@ impl TurbulenceSpec {
     }
 }
 
+/// What identifies one simulation's disturbances as functions of time: the intensity and seed
+/// in force and the time of the turbulence's sample 0 (none when it is off). Two equal keys
+/// give the same velocities at every time (the fixed parts are the simulation's own, and each
+/// sample depends only on the seed and its index).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct DisturbanceKey {
+    pub(in crate::model::vehicle) sigma_w_bits: u64,
+    pub(in crate::model::vehicle) seed: i32,
+    pub(in crate::model::vehicle) t0_bits: Option<u64>,
+}
+
 /// The disturbance velocities at one time (m/s).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct AirMass {
@@ -178,6 +189,15 @@ impl Disturbances {
         Disturbances {
             turbulence: None,
             ..self.clone()
+        }
+    }
+
+    /// The key of these disturbances (what a value computed from them is kept under).
+    pub fn key(&self) -> DisturbanceKey {
+        DisturbanceKey {
+            sigma_w_bits: self.spec.sigma_w.to_bits(),
+            seed: self.spec.seed,
+            t0_bits: self.turbulence.as_ref().map(|t| t.state().t0_s.to_bits()),
         }
     }
 

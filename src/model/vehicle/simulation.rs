@@ -384,13 +384,12 @@ impl Simulation {
         }
         let gains = gains_of(&t);
         if gains != self.law.gains || retuned {
-            // f jumps with the control law or the air: the multistep history ends here
+            // f jumps with the control law or the air: the multistep history ends here (the
+            // kept derivatives are refused by their keys, which hold both)
             self.state.fast.etd.restart();
-            self.ws.held.forget();
         }
         self.law.gains = gains;
         self.scenario.set_tunables(&t);
-        self.ws.first.forget(); // the first stage starts the next step afresh
         Ok(())
     }
 
@@ -546,6 +545,7 @@ impl Simulation {
             slow_epoch: self.slow.epoch(),
             inputs,
             law: self.law,
+            air: self.air.key(),
         }
     }
 

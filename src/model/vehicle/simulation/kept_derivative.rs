@@ -1,10 +1,11 @@
 //! dx/dt kept from one evaluation of the right-hand side for a later one at the same point: the
 //! first stage of the next step, and f under the integrator history's inputs. Each value holds
 //! the key of what it was computed from (the time, the state's bits, the slow submodels' epoch,
-//! the inputs' bits, the control law) and is read only through a comparison with the key of the
+//! the inputs' bits, the control law, the disturbances) and is read only through a comparison with the key of the
 //! point it is wanted at, so no caller has to vouch that nothing changed in between.
 
 use super::super::control::ControlLaw;
+use super::super::disturbances::DisturbanceKey;
 use super::super::records::Inputs;
 use crate::numerics::same_bits;
 use crate::numerics::stepping::EVENT_TIME_REL_TOL;
@@ -17,6 +18,8 @@ pub(super) struct Key {
     pub slow_epoch: u64,
     pub inputs: Inputs,
     pub law: ControlLaw,
+    /// [`super::super::disturbances::Disturbances::key`]: the turbulence in force.
+    pub air: DisturbanceKey,
 }
 
 impl Key {
@@ -28,6 +31,7 @@ impl Key {
             && self.slow_epoch == other.slow_epoch
             && same_bits(&self.inputs.values(), &other.inputs.values())
             && self.law == other.law
+            && self.air == other.air
     }
 }
 
@@ -98,12 +102,18 @@ mod tests {
                     actuators: false,
                 },
             },
+            air: DisturbanceKey {
+                sigma_w_bits: 1.5f64.to_bits(),
+                seed: 3,
+                t0_bits: Some(0.0f64.to_bits()),
+            },
         }
     }
 
     /// A kept value is refused at any other point: another time (1e-6 s later, a thousand
-    /// times the round-off it tolerates), state (one entry one ulp off), slow-submodel epoch, input (its sign bit: -0.0) or control law; it
-    /// is served at its own, and not after `take` or `forget`.
+    /// times the round-off it tolerates), state (one entry one ulp off), slow-submodel epoch,
+    /// input (its sign bit: -0.0), control law, or turbulence (another seed, intensity or
+    /// start: a retune); it is served at its own, and not after `take` or `forget`.
     #[test]
     fn contract_a_stale_key_is_refused() {
         let x = [1.0, 2.0, 3.0];
@@ -138,12 +148,21 @@ mod tests {
         };
         let mut law = key();
         law.law.max_phi = 0.9;
+        let retuned = |f: &dyn Fn(&mut DisturbanceKey)| {
+            let mut k = key();
+            f(&mut k.air);
+            k
+        };
         for (k, xs) in [
             (later, x),
             (key(), moved),
             (resolved, x),
             (input, x),
             (law, x),
+            (retuned(&|a| a.seed = 4), x),
+            (retuned(&|a| a.sigma_w_bits = 2.0f64.to_bits()), x),
+            (retuned(&|a| a.t0_bits = Some(2.5f64.to_bits())), x),
+            (retuned(&|a| a.t0_bits = None), x),
         ] {
             assert!(!kept.holds(&k, &xs), "{k:?} {xs:?}");
         }
