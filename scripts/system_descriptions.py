@@ -75,23 +75,46 @@ OMS_MASTER = "oms-ma"
 OMS_TOLERANCE = 1e-4
 
 
-def omsimulator_annotation() -> str:
-    """The system's `ssd:Annotations`: OMSimulator takes a system's type (weakly coupled, so an
-    FMI co-simulation master) and its step only from its own vendor annotation
-    (`ssc:Annotation type="org.openmodelica"`, `oms:SimulationInformation`,
-    `oms:FixedStepMaster`), and refuses a system without it. SSP 1.0 carries a tool's own
+#: The result settings OMSimulator writes beside a model's default experiment, at its own defaults
+#: (the result file named after the model, every step logged, a buffer of 10 steps).
+OMS_RESULT = 'resultFile="HypersonicClosedLoop_res.mat" loggingInterval="0.0" bufferSize="10"'
+
+
+def omsimulator_annotation(information: list[str], indent: str) -> str:
+    """`ssd:Annotations` holding OMSimulator's vendor annotation (`ssc:Annotation
+    type="org.openmodelica"`) with `information` as the content of its
+    `oms:SimulationInformation`, each line after `indent`. OMSimulator takes a system's type
+    (weakly coupled, so an FMI co-simulation master) and its step only from it and refuses a
+    system without it; beside the default experiment it reads its result settings there, and
+    warns of "wrong/deprecated content" when that one is missing. SSP 1.0 carries a tool's own
     information this way (Modelica Association, "System Structure and Parameterization",
     version 1.0, 2019); other tools skip it."""
-    return f"""    <ssd:Annotations>
-      <ssc:Annotation type="org.openmodelica">
-        <oms:Annotations>
-          <oms:SimulationInformation>
-            <oms:FixedStepMaster description="{OMS_MASTER}" stepSize="{STEP_S!r}" relativeTolerance="{OMS_TOLERANCE!r}"/>
-          </oms:SimulationInformation>
-        </oms:Annotations>
-      </ssc:Annotation>
-    </ssd:Annotations>
-"""
+    lines = [
+        "<ssd:Annotations>",
+        '  <ssc:Annotation type="org.openmodelica">',
+        "    <oms:Annotations>",
+        *(f"      {line}" for line in information),
+        "    </oms:Annotations>",
+        "  </ssc:Annotation>",
+        "</ssd:Annotations>",
+    ]
+    return "".join(f"{indent}{line}\n" for line in lines)
+
+
+def system_annotation() -> str:
+    """The system's annotation: the fixed-step master at the FMUs' step."""
+    master = (
+        f'<oms:FixedStepMaster description="{OMS_MASTER}" stepSize="{STEP_S!r}" relativeTolerance="{OMS_TOLERANCE!r}"/>'
+    )
+    return omsimulator_annotation(
+        ["<oms:SimulationInformation>", f"  {master}", "</oms:SimulationInformation>"], " " * 4
+    )
+
+
+def default_experiment() -> str:
+    """The model's `ssd:DefaultExperiment`, with OMSimulator's result settings."""
+    annotation = omsimulator_annotation([f"<oms:SimulationInformation {OMS_RESULT}/>"], " " * 4)
+    return f'  <ssd:DefaultExperiment startTime="0.0" stopTime="{STOP_S}">\n{annotation}  </ssd:DefaultExperiment>\n'
 
 
 def _value(v) -> str:
@@ -146,9 +169,8 @@ def ssd(trim: dict) -> str:
 {"".join(elements)}    </ssd:Elements>
     <ssd:Connections>
 {conns}    </ssd:Connections>
-{omsimulator_annotation()}  </ssd:System>
-  <ssd:DefaultExperiment startTime="0.0" stopTime="{STOP_S}"/>
-</ssd:SystemStructureDescription>
+{system_annotation()}  </ssd:System>
+{default_experiment()}</ssd:SystemStructureDescription>
 """
 
 

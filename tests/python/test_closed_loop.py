@@ -129,7 +129,9 @@ def test_autopilot_state_round_trips_through_serialization():
 def test_ssp_names_its_master_for_omsimulator():
     """OMSimulator takes the system's type and step only from its vendor annotation
     (OMSimulatorLib, Model::getSystemType and SystemWC::importFromSSD_SimulationInformation): the
-    shipped SSD carries it as the system's last child, with the step the FMUs are run at."""
+    shipped SSD carries it as the system's last child, with the step the FMUs are run at; and
+    its default experiment carries OMSimulator's result settings (without them OMSimulator
+    warns of "wrong/deprecated content", Model::importFromSnapshot)."""
     import xml.etree.ElementTree as ET
     import zipfile
 
@@ -148,3 +150,7 @@ def test_ssp_names_its_master_for_omsimulator():
     master = ann.find("oms:Annotations/oms:SimulationInformation/oms:FixedStepMaster", ns)
     assert master.get("description") == "oms-ma"
     assert float(master.get("stepSize")) == STEP
+    experiment = root.find("ssd:DefaultExperiment", ns)
+    info = experiment.find("ssd:Annotations/ssc:Annotation/oms:Annotations/oms:SimulationInformation", ns)
+    assert experiment.find("ssd:Annotations/ssc:Annotation", ns).get("type") == "org.openmodelica"
+    assert info.get("resultFile") == "HypersonicClosedLoop_res.mat"
