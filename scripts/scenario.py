@@ -83,7 +83,9 @@ def doublet_input(start: float, stop: float) -> npt.NDArray[np.void]:
 
 
 def simulate(
-    fmu: str | os.PathLike[str], step: float | None = None, **kwargs: Any
+    fmu: str | os.PathLike[str],
+    step: float | None = None,
+    **kwargs: Any,  # noqa: ANN401  (fmpy.simulate_fmu's options; fmpy has no types)
 ) -> tuple[npt.NDArray[np.void], npt.NDArray[np.void], dict[str, float]]:
     """Runs the default scenario (communication step `step`, default: the default experiment's);
     returns (result, input table, reference options)."""

@@ -50,7 +50,11 @@ class EnvelopeSpec:
     seed: int = 0  # the envelope has no random input; kept so every study's rows have a seed
 
 
-def grid(machs: Sequence[float], altitudes_ft: Sequence[float], **kw: Any) -> list[EnvelopeSpec]:
+def grid(
+    machs: Sequence[float],
+    altitudes_ft: Sequence[float],
+    **kw: Any,  # noqa: ANN401  (EnvelopeSpec fields of several types)
+) -> list[EnvelopeSpec]:
     """The grid's specs, altitude by altitude; `kw` sets the other EnvelopeSpec fields."""
     specs: list[EnvelopeSpec] = []
     for alt in altitudes_ft:
