@@ -11,15 +11,18 @@ from __future__ import annotations
 import atexit
 import ctypes
 import hashlib
+import itertools
 import json
 import os
 import pathlib
 import shutil
 import tempfile
 import uuid
+from _ctypes import CFuncPtr as _CFuncPtr
 from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
+from functools import cache
 from typing import TYPE_CHECKING, Any, cast
 
 if TYPE_CHECKING:
@@ -142,6 +145,37 @@ class FmuHandle:
                 self.remove_config(config_name)
 
 
+#: The logs of the live instances, by the componentEnvironment each was instantiated with.
+_LOGS: dict[int, list[tuple[int, str, str]]] = {}
+_NEXT_ENV = itertools.count(1)
+
+
+def _dispatch(env: int | None, name: bytes | None, status: int, category: bytes | None, message: bytes | None) -> None:
+    """The one Python logger of every instance: appends (fmi2Status, category, message) to the
+    log of the instance whose componentEnvironment is `env`; prints a message of any other FMU
+    as fmpy's default logger does."""
+    log = _LOGS.get(env or 0)
+    if log is None:
+        from fmpy.fmi2 import printLogMessage
+
+        printLogMessage(env, name or b"", status, category or b"", message or b"")
+        return
+    log.append((status, (category or b"").decode(errors="replace"), (message or b"").decode(errors="replace")))
+
+
+@cache
+def _logger() -> _CFuncPtr:
+    """`_dispatch` as an fmi2CallbackLogger, made once and kept for the life of the process.
+    fmpy's native proxy (fmpy.logging.addLoggerProxy, which formats the variadic message the
+    FMU logs as "%s" + text) keeps one process-wide pointer to the last logger registered with
+    it, and calls it for every FMU whose callbacks carry the proxy, fmpy's own default ones
+    included: a logger made per instance would leave that pointer dangling once the instance
+    is collected, and the next FMU's message would crash the process."""
+    from fmpy.fmi2 import fmi2CallbackLoggerTYPE
+
+    return fmi2CallbackLoggerTYPE(_dispatch)
+
+
 class Instance:
     """An fmpy FMU2Slave whose log messages are kept (`log`), with the calls the studies use."""
 
@@ -152,7 +186,6 @@ class Instance:
             fmi2CallbackAllocateMemoryTYPE,
             fmi2CallbackFreeMemoryTYPE,
             fmi2CallbackFunctions,
-            fmi2CallbackLoggerTYPE,
         )
         from fmpy.logging import addLoggerProxy
 
@@ -160,19 +193,14 @@ class Instance:
         self.vr = h.vr
         self.log: list[tuple[int, str, str]] = []  # (fmi2Status, category, message)
         self.time = 0.0
-
-        def logger(
-            _env: object, _name: bytes | None, status: int, category: bytes | None, message: bytes | None
-        ) -> None:
-            self.log.append(
-                (status, (category or b"").decode(errors="replace"), (message or b"").decode(errors="replace"))
-            )
+        self._env = next(_NEXT_ENV)
+        _LOGS[self._env] = self.log
 
         cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(logger)
+        cb.logger = _logger()
         cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        # The FMU logs "%s" + text; fmpy's native proxy formats the variadic message for Python.
+        cb.componentEnvironment = self._env
         addLoggerProxy(ctypes.byref(cb))
         self._callbacks = cb  # keep the ctypes callbacks alive as long as the instance
         self.slave = FMU2Slave(
@@ -181,7 +209,11 @@ class Instance:
             modelIdentifier=h.md.coSimulation.modelIdentifier,
             instanceName=name,
         )
-        self.slave.instantiate(callbacks=cb, loggingOn=False)
+        try:
+            self.slave.instantiate(callbacks=cb, loggingOn=False)
+        except BaseException:
+            del _LOGS[self._env]
+            raise
         self._freed = False
 
     def last_message(self, default: str) -> str:
@@ -265,3 +297,4 @@ class Instance:
             except Exception:  # noqa: BLE001  (a terminated or discarded instance may refuse)
                 pass
             self.slave.freeInstance()  # fmpy unloads its copy of the shared library here too
+            _LOGS.pop(self._env, None)

@@ -152,3 +152,49 @@ def test_analytic_rayleigh_choking_ratio():
     assert choking.margin({**y, "combustor_exit_total_temperature": 1000.0}) == 1.0
     t_star = 1000.0 / choking.rayleigh_t0_ratio(3.0)
     assert choking.margin({**y, "combustor_exit_total_temperature": t_star}) == pytest.approx(0.0, abs=1e-12)
+
+
+def test_a_freed_instance_leaves_fmpy_logging_usable(fmu_path):
+    """fmpy's native log proxy (fmpy.logging.addLoggerProxy, which formats the variadic
+    message) keeps one process-wide pointer to the last Python logger registered with it. A
+    sweep instance, freed and collected, must not leave that pointer dangling: an FMU
+    instantiated afterwards with fmpy's default callbacks that logs (a getter called before
+    initialization: an error message) has its message printed, and the process lives. Run in a subprocess, so a
+    crash is a failure of this test, not of the test run."""
+    import subprocess
+    import sys
+
+    code = f"""
+import gc
+import fmpy
+from fmpy.fmi2 import FMU2Slave
+from sweep.fmu import FmuRef, handle
+h = handle(FmuRef.of({str(fmu_path)!r}))
+with h.instance({{}}, initialize=False):
+    pass
+gc.collect()
+s = FMU2Slave(guid=h.md.guid, unzipDirectory=str(h.unzipdir),
+              modelIdentifier=h.md.coSimulation.modelIdentifier, instanceName="after")
+s.instantiate()
+try:
+    s.getReal([0])
+except Exception as e:
+    print("refused:", e)
+s.freeInstance()
+"""
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, f"rc {r.returncode}\n{r.stdout}\n{r.stderr}"
+    assert "[ERROR] fmi2GetReal: illegal call sequence" in r.stdout, r.stdout
+
+
+def test_each_instance_keeps_its_own_messages(ref):
+    """Two instances alive at once (as on a threaded Dask worker): the error of the first one
+    goes to its own log, not to the log of the one instantiated last (fmpy's native proxy
+    calls one process-wide logger; the instances are told apart by their
+    componentEnvironment)."""
+    h = handle(ref)
+    with h.instance({}, initialize=False) as first, h.instance({}, initialize=False) as second:
+        with pytest.raises(Exception, match="fmi2GetReal"):
+            first.slave.getReal([0])
+        assert [m for _, _, m in first.log] == ["fmi2GetReal: illegal call sequence: not allowed in state Instantiated"]
+        assert second.log == []
