@@ -10,6 +10,7 @@ The autopilot's reference values are the vehicle's trim at its default condition
 vehicle FMU (trim_alpha, trim_velocity, and the parameter trim_altitude).
 """
 
+import os
 import pathlib
 import shutil
 import zipfile
@@ -24,9 +25,13 @@ PARAMETER_SET = "closed_loop"
 #: (vehicle output, autopilot input) and (autopilot output, vehicle input), same names.
 MEASURED = ["alpha", "pitch_rate", "flight_path_angle", "altitude", "velocity"]
 CONTROLS = ["delta_elevator", "delta_equivalence_ratio"]
+#: The vehicle's trim as the autopilot's references: alpha (rad), velocity (m/s), altitude (m).
+Trim = dict[str, float]
+#: A setting's value: a Real or a Boolean start value.
+Setting = float | bool
 
 
-def vehicle_trim(vehicle_fmu) -> dict:
+def vehicle_trim(vehicle_fmu: str | os.PathLike[str]) -> Trim:
     """The vehicle's trim at its default condition (one initialization through fmpy)."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
@@ -51,7 +56,7 @@ def vehicle_trim(vehicle_fmu) -> dict:
     return {"alpha": alpha, "velocity": velocity, "altitude": float(start["trim_altitude"])}
 
 
-def parameters(trim: dict) -> dict:
+def parameters(trim: Trim) -> dict[tuple[str, str], Setting]:
     """(component, variable) -> value of the closed loop's settings."""
     return {
         ("vehicle", "sas_enabled"): False,
@@ -62,7 +67,7 @@ def parameters(trim: dict) -> dict:
     }
 
 
-def connections():
+def connections() -> list[tuple[str, str, str, str]]:
     """(start component, start variable, end component, end variable)."""
     return [("vehicle", n, "autopilot", n) for n in MEASURED] + [("autopilot", n, "vehicle", n) for n in CONTROLS]
 
@@ -75,30 +80,53 @@ OMS_MASTER = "oms-ma"
 OMS_TOLERANCE = 1e-4
 
 
-def omsimulator_annotation() -> str:
-    """The system's `ssd:Annotations`: OMSimulator takes a system's type (weakly coupled, so an
-    FMI co-simulation master) and its step only from its own vendor annotation
-    (`ssc:Annotation type="org.openmodelica"`, `oms:SimulationInformation`,
-    `oms:FixedStepMaster`), and refuses a system without it. SSP 1.0 carries a tool's own
+#: The result settings OMSimulator writes beside a model's default experiment, at its own defaults
+#: (the result file named after the model, every step logged, a buffer of 10 steps).
+OMS_RESULT = 'resultFile="HypersonicClosedLoop_res.mat" loggingInterval="0.0" bufferSize="10"'
+
+
+def omsimulator_annotation(information: list[str], indent: str) -> str:
+    """`ssd:Annotations` holding OMSimulator's vendor annotation (`ssc:Annotation
+    type="org.openmodelica"`) with `information` as the content of its
+    `oms:SimulationInformation`, each line after `indent`. OMSimulator takes a system's type
+    (weakly coupled, so an FMI co-simulation master) and its step only from it and refuses a
+    system without it; beside the default experiment it reads its result settings there, and
+    warns of "wrong/deprecated content" when that one is missing. SSP 1.0 carries a tool's own
     information this way (Modelica Association, "System Structure and Parameterization",
     version 1.0, 2019); other tools skip it."""
-    return f"""    <ssd:Annotations>
-      <ssc:Annotation type="org.openmodelica">
-        <oms:Annotations>
-          <oms:SimulationInformation>
-            <oms:FixedStepMaster description="{OMS_MASTER}" stepSize="{STEP_S!r}" relativeTolerance="{OMS_TOLERANCE!r}"/>
-          </oms:SimulationInformation>
-        </oms:Annotations>
-      </ssc:Annotation>
-    </ssd:Annotations>
-"""
+    lines = [
+        "<ssd:Annotations>",
+        '  <ssc:Annotation type="org.openmodelica">',
+        "    <oms:Annotations>",
+        *(f"      {line}" for line in information),
+        "    </oms:Annotations>",
+        "  </ssc:Annotation>",
+        "</ssd:Annotations>",
+    ]
+    return "".join(f"{indent}{line}\n" for line in lines)
 
 
-def _value(v) -> str:
+def system_annotation() -> str:
+    """The system's annotation: the fixed-step master at the FMUs' step."""
+    master = (
+        f'<oms:FixedStepMaster description="{OMS_MASTER}" stepSize="{STEP_S!r}" relativeTolerance="{OMS_TOLERANCE!r}"/>'
+    )
+    return omsimulator_annotation(
+        ["<oms:SimulationInformation>", f"  {master}", "</oms:SimulationInformation>"], " " * 4
+    )
+
+
+def default_experiment() -> str:
+    """The model's `ssd:DefaultExperiment`, with OMSimulator's result settings."""
+    annotation = omsimulator_annotation([f"<oms:SimulationInformation {OMS_RESULT}/>"], " " * 4)
+    return f'  <ssd:DefaultExperiment startTime="0.0" stopTime="{STOP_S}">\n{annotation}  </ssd:DefaultExperiment>\n'
+
+
+def _value(v: Setting) -> str:
     return ("true" if v else "false") if isinstance(v, bool) else repr(float(v))
 
 
-def ssd(trim: dict) -> str:
+def ssd(trim: Trim) -> str:
     """SystemStructure.ssd (SSP 1.0)."""
     params = parameters(trim)
     kinds = {("vehicle", n): "output" for n in MEASURED}
@@ -146,13 +174,12 @@ def ssd(trim: dict) -> str:
 {"".join(elements)}    </ssd:Elements>
     <ssd:Connections>
 {conns}    </ssd:Connections>
-{omsimulator_annotation()}  </ssd:System>
-  <ssd:DefaultExperiment startTime="0.0" stopTime="{STOP_S}"/>
-</ssd:SystemStructureDescription>
+{system_annotation()}  </ssd:System>
+{default_experiment()}</ssd:SystemStructureDescription>
 """
 
 
-def osp(trim: dict) -> str:
+def osp(trim: Trim) -> str:
     """OspSystemStructure.xml (OSP 0.1, as libcosim reads it), FMUs in the same directory."""
     params = parameters(trim)
     sims = []
@@ -189,7 +216,7 @@ def osp(trim: dict) -> str:
 """
 
 
-def write_all(vehicle_fmu: pathlib.Path, autopilot_fmu: pathlib.Path):
+def write_all(vehicle_fmu: pathlib.Path, autopilot_fmu: pathlib.Path) -> list[pathlib.Path]:
     """Writes the SSP archive and the OSP structure beside the FMUs; returns their paths."""
     dist = autopilot_fmu.parent
     trim = vehicle_trim(vehicle_fmu)
@@ -205,7 +232,7 @@ def write_all(vehicle_fmu: pathlib.Path, autopilot_fmu: pathlib.Path):
     return [ssp, structure]
 
 
-def container_csv(trim: dict) -> str:
+def container_csv(trim: Trim) -> str:
     """The description fmucontainer (fmu-manipulation-toolbox) reads: the two FMUs, the links,
     the start values, and the vehicle's altitude and Mach number as the container's outputs."""
     fmus = {"vehicle": "HypersonicVehicle.fmu", "autopilot": "HypersonicAutopilot.fmu"}
