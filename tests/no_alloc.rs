@@ -2,7 +2,9 @@
 //! allocator counts the allocations this thread makes across many doSteps through the C API,
 //! with the elevator input changing every step (the first-stage cache missed), a 1 deg doublet,
 //! TPS updates and structure checks every 0.1 s, and mode re-solutions forced by zero re-solve
-//! thresholds in a copied vehicle.json. Expected count: 0 (the target itself).
+//! thresholds in a copied vehicle.json. Expected count: 0 (the target itself). The same for the
+//! FMI 3.0 face: fmi3SetFloat64, fmi3DoStep, and fmi3GetFloat64/Int32/Boolean of every variable
+//! (arrays whole, `time` among them).
 //!
 //! To find an allocation: `HV_ALLOC_BACKTRACE=1 cargo test --test no_alloc -- --nocapture`
 //! prints the backtrace of the first few allocations counted.
@@ -15,6 +17,8 @@ use std::ffi::CString;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use support::fmu::{self, Fmu, H, OK};
+use support::fmu3::{vr3, Fmu3};
+use HypersonicVehicle::fmi3;
 
 thread_local! {
     /// Whether this thread's allocations are counted now.
@@ -183,4 +187,65 @@ fn error_controlled_steps_allocate_nothing() {
     });
     assert!(status.iter().all(|s| *s == OK), "{}", f.log_text());
     assert_eq!(n, 0, "allocations in 199 doSteps of {LONG_H} s");
+}
+
+/// The FMI 3.0 face adds no allocation to the model's (the call's arrays of value references
+/// and converted values are on the stack: fmi3_export::scratch): 600 steps with the changing
+/// input of `do_step_allocates_nothing_after_initialization`, reading every Float64 (arrays
+/// whole, `time` included), Int32 and Boolean variable after each. Expected count: 0.
+#[test]
+fn fmi3_get_set_and_do_step_allocate_nothing() {
+    use fmi3_export::vars::Kind;
+    let mut f = Fmu3::instantiate("no_alloc3").expect("instantiate");
+    assert_eq!(f.initialize(0.0), OK, "{}", f.log_text());
+    let of = |kinds: &[Kind]| -> (Vec<u32>, usize) {
+        let vars = fmi3::FMI3_VARS.iter().filter(|v| kinds.contains(&v.kind));
+        let vrs: Vec<u32> = vars.clone().map(|v| v.vr).collect();
+        (vrs, vars.map(|v| v.len as usize).sum())
+    };
+    let (reals, n_reals) = of(&[Kind::Float64, Kind::Time]);
+    let (ints, n_ints) = of(&[Kind::Int32]);
+    let (bools, n_bools) = of(&[Kind::Boolean]);
+    assert!(n_reals > reals.len(), "arrays are read whole");
+    let mut values = vec![0.0; n_reals];
+    let mut int_values = vec![0i32; n_ints];
+    let mut bool_values = vec![false; n_bools];
+    let elevator = [vr3("delta_elevator")];
+    assert_eq!(f.step(H).0, OK, "{}", f.log_text());
+    let mut status = Vec::with_capacity(5 * STEPS);
+    let n = allocations_in(|| {
+        for k in 1..=STEPS {
+            let t = k as f64 * H;
+            let u = fmu::doublet_elevator_rad(t) + 1e-4 * (0.3 * k as f64).sin();
+            status.push(f.set(&elevator, &[u]));
+            status.push(f.step(H).0);
+            status.push(f.get_into(&reals, &mut values));
+            // SAFETY: a live instance; arrays of the stated lengths.
+            unsafe {
+                status.push(fmi3::fmi3GetInt32(
+                    f.c,
+                    ints.as_ptr(),
+                    ints.len(),
+                    int_values.as_mut_ptr(),
+                    n_ints,
+                ) as i32);
+                status.push(fmi3::fmi3GetBoolean(
+                    f.c,
+                    bools.as_ptr(),
+                    bools.len(),
+                    bool_values.as_mut_ptr(),
+                    n_bools,
+                ) as i32);
+            }
+        }
+    });
+    assert!(status.iter().all(|s| *s == OK), "{}", f.log_text());
+    assert!(values.iter().all(|v| v.is_finite()));
+    // The place of `time` among the values: the elements of the variables before it.
+    let before = reals.iter().take_while(|&&v| v != vr3("time"));
+    let at: usize = before
+        .map(|&v| fmi3::FMI3_VARS.iter().find(|x| x.vr == v).unwrap().len as usize)
+        .sum();
+    assert_eq!(values[at], f.t, "time read at its place");
+    assert_eq!(n, 0, "allocations in {STEPS} FMI 3.0 steps, sets and gets");
 }

@@ -138,10 +138,16 @@ impl Fmu3 {
     /// fmi3GetFloat64 of `vrs`, `n` values in all.
     pub fn get(&self, vrs: &[u32], n: usize) -> (i32, Vec<f64>) {
         let mut out = vec![f64::NAN; n];
+        (self.get_into(vrs, &mut out), out)
+    }
+
+    /// fmi3GetFloat64 of `vrs` into `out` (nValues its length; no allocation here).
+    pub fn get_into(&self, vrs: &[u32], out: &mut [f64]) -> i32 {
         // SAFETY: arrays of the stated lengths.
-        let s =
-            unsafe { fmi3::fmi3GetFloat64(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), n) };
-        (s as i32, out)
+        unsafe {
+            fmi3::fmi3GetFloat64(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), out.len())
+                as i32
+        }
     }
 
     pub fn set(&self, vrs: &[u32], values: &[f64]) -> i32 {

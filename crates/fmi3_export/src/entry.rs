@@ -1,7 +1,8 @@
 //! The bodies of the FMI 3.0 Co-Simulation entry points, generic over an [`Fmi3Model`]: each
 //! checks its pointer arguments and the call sequence through `fmi2_export::boundary` (inside
 //! `catch_unwind`), maps FMI 3.0 value references onto the model's FMI 2.0 ones
-//! ([`crate::vars`]) and calls the same face as FMI 2.0 (`fmi2_export::instance::Instance`,
+//! ([`crate::vars`], into stack arrays: the Float64, Int32 and Boolean getters and setters and
+//! fmi3DoStep allocate nothing, as FMI 2.0's) and calls the same face as FMI 2.0 (`fmi2_export::instance::Instance`,
 //! built for [`Api::Fmi3`]): one state machine, clock, envelope and logger for both standards.
 //!
 //! The FMI 3.0 state machine of a Co-Simulation FMU without Event Mode (hasEventMode = false;
@@ -14,9 +15,10 @@
 //! FMI 3.0 says (NULL, or valid for the stated length; strings NUL-terminated).
 
 use crate::model::Fmi3Model;
+use crate::scratch::Scratch;
 use crate::types::fmi3Status;
 use crate::types::*;
-use crate::vars::{expand, model_refs, Kind, Slot};
+use crate::vars::{model_refs, place_times, Kind, Refs};
 use fmi2_export::boundary::{guard, null_arg, shield, slice, slice_mut, text, Component};
 use fmi2_export::instance::{Api, Instance};
 use fmi2_export::logger::Logger;
@@ -142,28 +144,28 @@ pub fn enter_initialization_mode<M: Fmi3Model>(
     )
 }
 
-/// The value references of an fmi3Get/fmi3Set call as FMI 2.0 slots of `kind`, checked against
-/// `n_values`.
-fn slots<M: Fmi3Model>(
+/// The model's value references of an fmi3Get/fmi3Set call of `kind`, their count checked
+/// against `n_values` (no allocation: [`Scratch`]).
+fn refs<M: Fmi3Model>(
     inst: &Instance<M>,
     func: &str,
     vrs: &[u32],
     kind: Kind,
     with_time: bool,
     n_values: usize,
-) -> Result<Vec<Slot>, fmi2Status> {
-    let s =
-        expand(M::VARS, vrs, kind, with_time).map_err(|e| fail(inst, &format!("{func}: {e}")))?;
-    if s.len() != n_values {
+) -> Result<Refs, fmi2Status> {
+    let r = model_refs(M::VARS, vrs, kind, with_time)
+        .map_err(|e| fail(inst, &format!("{func}: {e}")))?;
+    if r.values() != n_values {
         return Err(fail(
             inst,
             &format!(
                 "{func}: nValues = {n_values}, but the value references have {} values",
-                s.len()
+                r.values()
             ),
         ));
     }
-    Ok(s)
+    Ok(r)
 }
 
 /// fmi3GetFloat64: the model's values, `time` from the clock.
@@ -185,25 +187,14 @@ pub unsafe fn get_float64<M: Fmi3Model>(
         }) else {
             return null_arg(inst, F, "valueReferences or values");
         };
-        let s = match slots(inst, F, vrs, Kind::Float64, true, n_values) {
-            Ok(s) => s,
+        let r = match refs(inst, F, vrs, Kind::Float64, true, n_values) {
+            Ok(r) => r,
             Err(e) => return e,
         };
-        let refs = model_refs(&s);
-        if refs.len() == s.len() {
-            return inst.get_real(F, &refs, out);
-        }
-        let mut got = vec![0.0; refs.len()];
-        let status = inst.get_real(F, &refs, &mut got);
-        if status > fmi2Status::fmi2Warning {
-            return status;
-        }
-        let mut it = got.into_iter();
-        for (o, slot) in out.iter_mut().zip(&s) {
-            *o = match slot {
-                Slot::Time => inst.phase().clock.time,
-                Slot::Model(_) => it.next().unwrap_or(f64::NAN),
-            };
+        // The model's values first, then `time` put in its places.
+        let status = inst.get_real(F, &r.model, &mut out[..r.model.len()]);
+        if r.times > 0 && status <= fmi2Status::fmi2Warning {
+            place_times(M::VARS, vrs, out, inst.phase().clock.time);
         }
         status
     })
@@ -231,17 +222,17 @@ pub unsafe fn get_ints<M: Fmi3Model, T>(
         }) else {
             return null_arg(inst, func, "valueReferences or values");
         };
-        let refs = match slots(inst, func, vrs, kind, false, n_values) {
-            Ok(s) => model_refs(&s),
+        let refs = match refs(inst, func, vrs, kind, false, n_values) {
+            Ok(r) => r.model,
             Err(e) => return e,
         };
-        let mut got = vec![0; refs.len()];
+        let mut got = Scratch::<i32>::new(refs.len());
         let status = match kind {
             Kind::Boolean => inst.get_boolean(func, &refs, &mut got),
             _ => inst.get_integer(func, &refs, &mut got),
         };
         if status <= fmi2Status::fmi2Warning {
-            for (o, v) in out.iter_mut().zip(got) {
+            for (o, &v) in out.iter_mut().zip(got.iter()) {
                 *o = to(v);
             }
         }
@@ -268,8 +259,8 @@ pub unsafe fn get_string<M: Fmi3Model>(
         }) else {
             return null_arg(inst, F, "valueReferences or values");
         };
-        let refs = match slots(inst, F, vrs, Kind::String, false, n_values) {
-            Ok(s) => model_refs(&s),
+        let refs = match refs(inst, F, vrs, Kind::String, false, n_values) {
+            Ok(r) => r.model,
             Err(e) => return e,
         };
         match inst.get_string(F, &refs) {
@@ -288,7 +279,7 @@ pub unsafe fn get_string<M: Fmi3Model>(
 /// # Safety
 /// FMI 3.0 arguments (see the module).
 #[allow(clippy::too_many_arguments)] // the standard's, and the conversion
-pub unsafe fn set_values<M: Fmi3Model, T: Copy, U>(
+pub unsafe fn set_values<M: Fmi3Model, T: Copy, U: Copy + Default>(
     c: fmi3Instance,
     func: &str,
     kind: Kind,
@@ -306,12 +297,15 @@ pub unsafe fn set_values<M: Fmi3Model, T: Copy, U>(
         }) else {
             return null_arg(inst, func, "valueReferences or values");
         };
-        let refs = match slots(inst, func, vrs, kind, false, n_values) {
-            Ok(s) => model_refs(&s),
+        let refs = match refs(inst, func, vrs, kind, false, n_values) {
+            Ok(r) => r.model,
             Err(e) => return e,
         };
-        let vals: Vec<U> = vals.iter().map(|&v| from(v)).collect();
-        write(inst, func, &refs, &vals)
+        let mut converted = Scratch::<U>::new(vals.len());
+        for (c, &v) in converted.iter_mut().zip(vals) {
+            *c = from(v);
+        }
+        write(inst, func, &refs, &converted)
     })
 }
 
@@ -334,8 +328,8 @@ pub unsafe fn set_string<M: Fmi3Model>(
         }) else {
             return null_arg(inst, F, "valueReferences or values");
         };
-        let refs = match slots(inst, F, vrs, Kind::String, false, n_values) {
-            Ok(s) => model_refs(&s),
+        let refs = match refs(inst, F, vrs, Kind::String, false, n_values) {
+            Ok(r) => r.model,
             Err(e) => return e,
         };
         let mut strings = Vec::with_capacity(vals.len());
@@ -387,11 +381,11 @@ fn derivative_refs<M: Fmi3Model>(
     func: &str,
     unknowns: &[u32],
     knowns: &[u32],
-) -> Result<(Vec<u32>, Vec<u32>), fmi2Status> {
+) -> Result<(Scratch<u32>, Scratch<u32>), fmi2Status> {
     let e = |e: String| fail(inst, &format!("{func}: {e}"));
-    let u = expand(M::VARS, unknowns, Kind::Float64, false).map_err(e)?;
-    let k = expand(M::VARS, knowns, Kind::Float64, false).map_err(e)?;
-    Ok((model_refs(&u), model_refs(&k)))
+    let u = model_refs(M::VARS, unknowns, Kind::Float64, false).map_err(e)?;
+    let k = model_refs(M::VARS, knowns, Kind::Float64, false).map_err(e)?;
+    Ok((u.model, k.model))
 }
 
 /// fmi3GetDirectionalDerivative (`adjoint` false) and fmi3GetAdjointDerivative (`adjoint`

@@ -6,6 +6,7 @@
 //! * [`types`]: the C types of the FMI 3.0 ABI;
 //! * [`vars`]: FMI 3.0 value references (arrays, `time`) mapped onto the model's FMI 2.0 ones;
 //! * [`model`]: what an FMU adds for FMI 3.0 (its generated variable table);
+//! * [`scratch`]: the arrays of one call, on the stack (getters and setters allocate nothing);
 //! * [`entry`] and [`export_fmi3!`]: the generic bodies of the entry points, and the macro that
 //!   exports them from an FMU's crate beside `export_fmi2!`'s (the names do not collide, so one
 //!   library serves both standards).
@@ -14,6 +15,7 @@
 
 pub mod entry;
 pub mod model;
+pub mod scratch;
 pub mod types;
 mod unsupported;
 pub mod vars;

@@ -2,6 +2,8 @@
 //! modelDescription.xml, and the map of FMI 3.0 value references (scalars and arrays) onto the
 //! FMI 2.0 ones its model answers.
 
+use crate::scratch::Scratch;
+
 /// What an FMI 3.0 variable is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {
@@ -35,13 +37,6 @@ pub struct Var3 {
     pub name: &'static str,
 }
 
-/// Where one FMI 3.0 value goes: an FMI 2.0 value reference, or the FMU's time.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Slot {
-    Model(u32),
-    Time,
-}
-
 /// The row of value reference `vr` in a table sorted by value reference.
 pub fn find(table: &[Var3], vr: u32) -> Option<&Var3> {
     table
@@ -50,49 +45,94 @@ pub fn find(table: &[Var3], vr: u32) -> Option<&Var3> {
         .map(|i| &table[i])
 }
 
-/// The values of `vrs`, in order, as slots of `kind` (Float64 also takes `time` when
-/// `with_time`); the reason when a reference is unknown or of another type.
-pub fn expand(
+/// The FMI 2.0 value references an FMI 3.0 call reads or writes, in order (an array's
+/// reference stands for all its elements), and how many of its values are `time` (which the
+/// export layer gives, not the model).
+pub struct Refs {
+    pub model: Scratch<u32>,
+    pub times: usize,
+}
+
+impl Refs {
+    /// The number of values the call's references stand for.
+    pub fn values(&self) -> usize {
+        self.model.len() + self.times
+    }
+}
+
+/// The row of `vr` if it is of `kind` (Float64 also takes `time` when `with_time`); the
+/// reason when it is unknown or of another type.
+fn row(table: &[Var3], vr: u32, kind: Kind, with_time: bool) -> Result<&Var3, String> {
+    let Some(v) = find(table, vr) else {
+        return Err(format!("unknown value reference {vr}"));
+    };
+    match v.kind {
+        Kind::Time if kind == Kind::Float64 && with_time => Ok(v),
+        Kind::Time if kind == Kind::Float64 => Err(format!(
+            "value reference {vr} is the independent variable time"
+        )),
+        k if k == kind => Ok(v),
+        k => Err(format!(
+            "value reference {vr} ({}) is of type {}, not {}",
+            v.name,
+            k.name(),
+            kind.name()
+        )),
+    }
+}
+
+/// The model's value references of `vrs`, all of `kind` (see [`row`]); no allocation up to
+/// [`STACK_VALUES`](crate::scratch::STACK_VALUES) references.
+pub fn model_refs(
     table: &[Var3],
     vrs: &[u32],
     kind: Kind,
     with_time: bool,
-) -> Result<Vec<Slot>, String> {
-    let mut out = Vec::with_capacity(vrs.len());
+) -> Result<Refs, String> {
+    let (mut n, mut times) = (0, 0);
     for &vr in vrs {
-        let Some(v) = find(table, vr) else {
-            return Err(format!("unknown value reference {vr}"));
-        };
-        match v.kind {
-            Kind::Time if kind == Kind::Float64 && with_time => out.push(Slot::Time),
-            Kind::Time if kind == Kind::Float64 => {
-                return Err(format!(
-                    "value reference {vr} is the independent variable time"
-                ))
-            }
-            k if k == kind => out.extend((v.first..v.first + v.len).map(Slot::Model)),
-            k => {
-                return Err(format!(
-                    "value reference {vr} ({}) is of type {}, not {}",
-                    v.name,
-                    k.name(),
-                    kind.name()
-                ))
-            }
+        match row(table, vr, kind, with_time)? {
+            v if v.kind == Kind::Time => times += 1,
+            v => n += v.len as usize,
         }
     }
-    Ok(out)
+    let mut model = Scratch::new(n);
+    let mut at = 0;
+    for &vr in vrs {
+        if let Some(v) = find(table, vr).filter(|v| v.kind != Kind::Time) {
+            for (slot, r) in model[at..at + v.len as usize].iter_mut().zip(v.first..) {
+                *slot = r;
+            }
+            at += v.len as usize;
+        }
+    }
+    Ok(Refs { model, times })
 }
 
-/// The FMI 2.0 value references of slots without time.
-pub fn model_refs(slots: &[Slot]) -> Vec<u32> {
-    slots
+/// Puts the values of `time` where `vrs` ask for it in `out`, whose first values are the model's
+/// ones for the other references, in order (moved back to their places, from the end).
+pub fn place_times(table: &[Var3], vrs: &[u32], out: &mut [f64], time: f64) {
+    let times = vrs
         .iter()
-        .filter_map(|s| match s {
-            Slot::Model(vr) => Some(*vr),
-            Slot::Time => None,
-        })
-        .collect()
+        .filter(|&&vr| find(table, vr).is_some_and(|v| v.kind == Kind::Time))
+        .count();
+    let (mut src, mut dst) = (out.len() - times, out.len());
+    for &vr in vrs.iter().rev() {
+        match find(table, vr) {
+            Some(v) if v.kind == Kind::Time => {
+                dst -= 1;
+                out[dst] = time;
+            }
+            Some(v) => {
+                for _ in 0..v.len {
+                    dst -= 1;
+                    src -= 1;
+                    out[dst] = out[src];
+                }
+            }
+            None => {}
+        }
+    }
 }
 
 #[cfg(test)]
@@ -124,19 +164,26 @@ mod tests {
     ];
 
     /// FMI 3.0 section 2.2.7.1: an array's value reference stands for all its elements, in
-    /// order; references of another type or unknown ones are refused.
+    /// order; references of another type or unknown ones are refused; `time` comes from the
+    /// export layer, at its place among the model's values.
     #[test]
     fn ref_fmi3_array_references_expand_to_their_elements() {
-        let s = expand(&T, &[1, 0, 9], Kind::Float64, true).unwrap();
-        use Slot::*;
-        assert_eq!(s, vec![Model(1), Model(2), Model(3), Model(0), Time]);
-        assert_eq!(model_refs(&s), vec![1, 2, 3, 0]);
-        assert!(expand(&T, &[9], Kind::Float64, false).is_err());
-        assert!(expand(&T, &[2], Kind::Float64, true)
-            .unwrap_err()
+        let r = model_refs(&T, &[1, 0, 9], Kind::Float64, true).unwrap();
+        assert_eq!(
+            (&r.model[..], r.times, r.values()),
+            (&[1, 2, 3, 0][..], 1, 5)
+        );
+        assert!(model_refs(&T, &[9], Kind::Float64, false).is_err());
+        assert!(model_refs(&T, &[2], Kind::Float64, true)
+            .err()
+            .unwrap()
             .contains("unknown"));
-        assert!(expand(&T, &[0], Kind::Int32, true)
-            .unwrap_err()
+        assert!(model_refs(&T, &[0], Kind::Int32, true)
+            .err()
+            .unwrap()
             .contains("not Int32"));
+        let mut out = [10.0, 11.0, 12.0, 13.0, f64::NAN, f64::NAN];
+        place_times(&T, &[9, 1, 9, 0], &mut out, 7.5);
+        assert_eq!(out, [7.5, 10.0, 11.0, 12.0, 7.5, 13.0]);
     }
 }
