@@ -3,6 +3,8 @@ derived from: fmpy's validation, the two descriptions of one declaration, the de
 and the closed loop bit for bit through fmpy's FMI 3.0 slave, the archive (platforms, size), and
 wrong calls through the raw C API (ctypes: NULLs, foreign pointers, call sequences).
 
+The closed loop runs in fmpy and in ecospy (whose importer, fmi4c, reads FMI 3.0 too).
+
 Needs the FMUs of packaging/build_fmu.py and packaging/build_autopilot_fmu.py.
 """
 
@@ -16,6 +18,7 @@ import numpy as np
 import pytest
 
 import scenario
+import system_descriptions as system
 
 DIST = cl.DIST
 PAIRS = {
@@ -128,6 +131,40 @@ def test_closed_loop_of_the_fmi3_fmus_equals_fmi2():
     assert np.array_equal(t2, t3)
     assert dh2.tobytes() == dh3.tobytes() and m2.tobytes() == m3.tobytes()
     assert dh3[-1] > 1.0, "the climb is under way"
+
+
+def ecos_loop(vehicle, autopilot, seconds, step):
+    """The closed loop of scripts/system_descriptions.py (its connections and settings) built as
+    an ecospy structure of the two FMUs given, stepped one step at a time: (t, altitude)."""
+    from ecospy import EcosSimulation, EcosSimulationStructure
+
+    settings = system.parameters(system.vehicle_trim(cl.VEHICLE))
+    rows = []
+    with EcosSimulationStructure() as ss:
+        ss.add_model("vehicle", str(vehicle))
+        ss.add_model("autopilot", str(autopilot))
+        for a, x, b, y in system.connections():
+            ss.make_real_connection(f"{a}::{x}", f"{b}::{y}")
+        ss.add_parameter_set("loop", {f"{c}::{v}": val for (c, v), val in settings.items()})
+        with EcosSimulation(structure=ss, step_size=step) as sim:
+            sim.init(parameter_set="loop")
+            rows.append((0.0, sim.get_real("vehicle::altitude")))
+            for k in range(int(round(seconds / step))):
+                sim.step()
+                rows.append(((k + 1) * step, sim.get_real("vehicle::altitude")))
+            sim.terminate()
+    return np.array(rows)
+
+
+def test_closed_loop_of_the_fmi3_fmus_in_ecos_equals_fmi2():
+    """ecospy's FMI 3.0 import runs the two FMI 3.0 FMUs: the same climb as the FMI 2.0 pair in
+    the same structure, bit for bit (the vehicle started: its altitude is the trim's, not 0)."""
+    r2 = ecos_loop(cl.VEHICLE, cl.AUTOPILOT, 20.0, 0.01)
+    r3 = ecos_loop(cl.VEHICLE3, cl.AUTOPILOT3, 20.0, 0.01)
+    assert r2.shape == r3.shape == (2001, 2)
+    assert r2.tobytes() == r3.tobytes()
+    assert r3[0, 1] == pytest.approx(system.vehicle_trim(cl.VEHICLE)["altitude"])
+    assert r3[-1, 1] - r3[0, 1] > 1.0, "the climb is under way"
 
 
 @pytest.mark.parametrize("model", list(PAIRS))

@@ -56,7 +56,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn regress_scratch_holds_its_length_on_the_stack_and_beyond() {
+    fn contract_scratch_holds_its_length_on_the_stack_and_beyond() {
         for len in [0, 1, STACK_VALUES, STACK_VALUES + 1, 3 * STACK_VALUES] {
             let mut s = Scratch::<u32>::new(len);
             assert_eq!(s.len(), len);
