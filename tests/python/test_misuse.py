@@ -828,7 +828,7 @@ def test_free_fmu_state_of_null_state_is_fine(makers, standard):
 
 
 @pytest.mark.parametrize("standard", STANDARDS)
-def test_known_log_categories_are_accepted(makers, md, standard):
+def test_known_log_categories_are_accepted(makers, standard):
     inst = makers[standard]()
     cats = [c.name.encode() for c in inst.md.logCategories]
     arr = (c_char_p * len(cats))(*cats)
