@@ -262,7 +262,7 @@ class Instance:
         )
         self.t = 0.0
 
-    def fn(self, name: str) -> Callable[..., int | None]:
+    def fn(self, name: str) -> Callable[..., int]:
         """The C function of this standard that the neutral `name` (a key of NAMES) stands for."""
         return getattr(self.lib, self.NAMES[name])
 

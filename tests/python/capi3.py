@@ -145,7 +145,8 @@ class Instance(capi.Instance):
         `guid` the instantiationToken (the description's by default)."""
         self.lib, self.md, self.log = lib, md, Log()
         self.sizes = {v.valueReference: math.prod(v.shape) for v in md.modelVariables}
-        self.start, self.stop = 0.0, None
+        self.start: float = 0.0
+        self.stop: float | None = None
         self.flags = (c_bool(), c_bool(), c_bool(), c_double())
         self.c = lib.fmi3InstantiateCoSimulation(
             None if name is None else capi._bytes(name),
