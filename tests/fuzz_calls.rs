@@ -209,12 +209,18 @@ fn ref_fmi2_fuzzed_call_sequences_keep_the_invariants() {
         })
         .collect();
     let mut failures = Vec::new();
+    let mut mutated_stepped = 0;
     for h in handles {
         let t = h.join().expect("fuzzer thread");
         println!("{t:?}");
+        mutated_stepped += t.mutated_stepped;
         failures.extend(t.failures);
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+    assert!(
+        calls < 20_000 || mutated_stepped > 0,
+        "no restored mutated state was stepped"
+    );
 }
 
 /// Offset of the simulation's fields in a serialized state, from the layout of

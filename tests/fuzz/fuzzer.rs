@@ -19,7 +19,7 @@ pub(crate) struct Tally {
     states_mutated: u64,
     mutated_deserialized: u64,
     mutated_restored: u64,
-    mutated_stepped: u64,
+    pub(crate) mutated_stepped: u64,
     /// States the FMU saved itself that it refused to restore (a known defect, see set_state).
     valid_states_refused: u64,
     steps_ok: u64,

@@ -169,18 +169,14 @@ impl Fuzzer {
         };
         self.slots[k].mode = mode;
         self.slots[k].tainted = known.is_none();
-        // Stepping a restored mutated state is off by default: a state whose checksum was
-        // repaired after a splice can hold a simulation time far ahead of its thermal update
-        // counter, and the next doStep then runs every missed thermal update (found by seed 4,
-        // not fixed yet: Simulation::restore does not check the counters against the time).
-        // The slot is marked tainted: no doStep until it is reset or a valid state restored.
-        // HV_FUZZ_STEP_MUTATED=1 turns the step on; regress_fuzz_mutated_state_words_* steps every
-        // single-word mutation.
-        if known.is_none()
-            && mode == StepComplete
-            && std::env::var_os("HV_FUZZ_STEP_MUTATED").is_some()
-            && self.cheap_to_step(c)
-        {
+        // A restored mutated state is stepped once (when one step is cheap: see
+        // `cheap_to_step`) and must give finite outputs or refuse with a reason; the slot is then
+        // marked tainted, and takes no further doStep until it is reset or a valid state is
+        // restored (a mutated state may be legal and slow to fly: a tiny interval, a far stop
+        // time). A state whose time runs ahead of its update schedule is refused by the restore
+        // (Simulation::restore, the schedule check); regress_fuzz_mutated_state_words_* steps
+        // every single-word mutation.
+        if known.is_none() && mode == StepComplete && self.cheap_to_step(c) {
             // The restored mutated state must step with finite outputs (or discard with reason).
             self.tally.mutated_stepped += 1;
             let _ = self.drain(k);
