@@ -340,3 +340,57 @@ fn regress_fuzz_fmi3_state_with_a_bad_time_is_refused() {
     }
     assert_eq!(f.step(H).0, OK, "and steps on");
 }
+
+/// FMI 3.0 section 2.3.2 (state Instantiated): the getters return the start values, as
+/// modelDescription.xml defines them or as set since. Parameters and inputs read their start
+/// (`integrator_step` 0.01 s, `integrator_method` 7, `vehicle_config` "vehicle.json",
+/// `delta_elevator` 0) or the value set; a variable without a start value (an output, an output
+/// array, `time`) is refused with its name, and the instance initializes and steps afterwards as
+/// one that was never asked.
+#[test]
+fn ref_fmi3_getters_in_instantiated_read_start_values() {
+    let mut f = Fmu3::instantiate("starts").expect("instantiated");
+    let (s, v) = f.get(&[vr3("integrator_step"), vr3("delta_elevator")], 2);
+    assert_eq!((s, v), (OK, vec![0.01, 0.0]), "{}", f.log_text());
+    let mut method = 0;
+    let mut config: *const std::ffi::c_char = std::ptr::null();
+    // SAFETY: a live instance; one value reference and one out value each.
+    unsafe {
+        assert_eq!(
+            fmi3::fmi3GetInt32(f.c, &vr3("integrator_method"), 1, &mut method, 1) as i32,
+            OK
+        );
+        assert_eq!(
+            fmi3::fmi3GetString(f.c, &vr3("vehicle_config"), 1, &mut config, 1) as i32,
+            OK
+        );
+        assert_eq!(
+            std::ffi::CStr::from_ptr(config).to_str(),
+            Ok("vehicle.json")
+        );
+    }
+    assert_eq!(method, 7);
+    assert_eq!(f.set(&[vr3("integrator_step")], &[0.005]), OK);
+    assert_eq!(f.get(&[vr3("integrator_step")], 1), (OK, vec![0.005]));
+    for (name, n) in [("altitude", 1), ("surface_temperature", 10), ("time", 1)] {
+        let before = f.log_text().len();
+        assert_eq!(f.get(&[vr3(name)], n).0, ERROR, "{name}");
+        let log = f.log_text()[before..].to_string();
+        assert!(
+            log.contains(&format!(
+                "fmi3GetFloat64: {name} has no value before initialization"
+            )),
+            "{log}"
+        );
+    }
+    assert_eq!(f.set(&[vr3("integrator_step")], &[0.01]), OK);
+    assert_eq!(f.initialize(0.0), OK, "{}", f.log_text());
+    let mut g = Fmu3::instantiate("never asked").expect("instantiated");
+    assert_eq!(g.initialize(0.0), OK);
+    for _ in 0..3 {
+        assert_eq!(f.step(H).0, OK);
+        assert_eq!(g.step(H).0, OK);
+    }
+    let (outs, n, _) = outputs3();
+    assert_eq!(f.get(&outs, n), g.get(&outs, n));
+}

@@ -60,7 +60,12 @@ fn legal(call: &str, s: St) -> bool {
         "exit_init" => s == Init,
         "do_step" => s == Step,
         "terminate" => matches!(s, Step | Stopped | Failed),
-        "get" | "directional" => matches!(s, Init | Step | Stopped | Terminated | Failed),
+        // FMI 3.0 section 2.3.2: start values may be read in Instantiated
+        "get" => matches!(
+            s,
+            Instantiated | Init | Step | Stopped | Terminated | Failed
+        ),
+        "directional" => matches!(s, Init | Step | Stopped | Terminated | Failed),
         "set" => matches!(s, Instantiated | Init | Step),
         _ => true, // reset, FMU states, logging, the answers of missing capabilities
     }

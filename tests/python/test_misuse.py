@@ -163,7 +163,8 @@ NO_FMI3 = {
     "cancel": "FMI 3.0 has no fmi3CancelStep (no asynchronous steps)",
     "input_derivatives": "FMI 3.0 has no input derivatives for Co-Simulation",
     "get_start": "FMI 3.0 lists fmi3Get{VariableType} among the functions of Instantiated, to read start values "
-    "(section 2.3.2): not a wrong call there",
+    "(section 2.3.2): not a wrong call there (reading a variable without a start value is: "
+    "get_output_in_instantiated)",
 }
 NO_FMI2 = "FMI 3.0 only"
 
@@ -482,6 +483,23 @@ CASES = [
         NO_FMI2,
     ),
     Case("set_time", "stepping", lambda i: i.set_real([i.vr("time")], [1.0]), "independent variable time", 3, NO_FMI2),
+    # FMI 3.0 section 2.3.2: in Instantiated only start values can be read
+    Case(
+        "get_output_in_instantiated",
+        "instantiated",
+        lambda i: i.get_real([i.vr("altitude")])[0],
+        "altitude has no value before initialization",
+        3,
+        NO_FMI2,
+    ),
+    Case(
+        "get_time_in_instantiated",
+        "instantiated",
+        lambda i: i.get_real([i.vr("time")])[0],
+        "time has no value before initialization",
+        3,
+        NO_FMI2,
+    ),
     Case(
         "do_step_null_last_successful_time",
         "stepping",

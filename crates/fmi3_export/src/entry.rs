@@ -18,11 +18,11 @@ use crate::model::Fmi3Model;
 use crate::scratch::Scratch;
 use crate::types::fmi3Status;
 use crate::types::*;
-use crate::vars::{model_refs, place_times, Kind, Refs};
+use crate::vars::{find, model_refs, place_times, Kind, Refs};
 use fmi2_export::boundary::{guard, null_arg, shield, slice, slice_mut, text, Component};
 use fmi2_export::instance::{Api, Instance};
 use fmi2_export::logger::Logger;
-use fmi2_export::machine::allowed;
+use fmi2_export::machine::{allowed, Mode};
 use fmi2_export::model::Model;
 use fmi2_export::types::fmi2Status;
 use libc::size_t;
@@ -168,6 +168,42 @@ fn refs<M: Fmi3Model>(
     Ok(r)
 }
 
+/// The states in which the getters may be called: FMI 2.0's, and Instantiated, where FMI 3.0
+/// lets an importer read the start values, as defined in modelDescription.xml or as set
+/// (Modelica Association, "Functional Mock-up Interface Specification", version 3.0, section
+/// 2.3.2, state Instantiated).
+const GET: u32 = allowed::GET | Mode::Instantiated as u32;
+
+/// [`refs`] for a getter: in Instantiated, only variables with a start value may be read (the
+/// others, outputs and `time` among them, have no value before initialization).
+fn get_refs<M: Fmi3Model>(
+    inst: &Instance<M>,
+    func: &str,
+    vrs: &[u32],
+    kind: Kind,
+    with_time: bool,
+    n_values: usize,
+) -> Result<Refs, fmi2Status> {
+    let r = refs(inst, func, vrs, kind, with_time, n_values)?;
+    if inst.phase().mode == Mode::Instantiated {
+        if let Some(v) = vrs
+            .iter()
+            .filter_map(|&vr| find(M::VARS, vr))
+            .find(|v| !v.start)
+        {
+            return Err(fail(
+                inst,
+                &format!(
+                    "{func}: {} has no value before initialization (in Instantiated, only \
+                     variables with a start value can be read)",
+                    v.name
+                ),
+            ));
+        }
+    }
+    Ok(r)
+}
+
 /// fmi3GetFloat64: the model's values, `time` from the clock.
 ///
 /// # Safety
@@ -180,14 +216,14 @@ pub unsafe fn get_float64<M: Fmi3Model>(
     n_values: size_t,
 ) -> fmi3Status {
     const F: &str = "fmi3GetFloat64";
-    guard3(c, F, allowed::GET, |inst: &mut Instance<M>| {
+    guard3(c, F, GET, |inst: &mut Instance<M>| {
         // SAFETY: FMI 3.0: the importer passes arrays of the stated lengths, or NULL (checked).
         let (Some(vrs), Some(out)) = (unsafe { slice(vr, nvr) }, unsafe {
             slice_mut(values, n_values)
         }) else {
             return null_arg(inst, F, "valueReferences or values");
         };
-        let r = match refs(inst, F, vrs, Kind::Float64, true, n_values) {
+        let r = match get_refs(inst, F, vrs, Kind::Float64, true, n_values) {
             Ok(r) => r,
             Err(e) => return e,
         };
@@ -215,14 +251,14 @@ pub unsafe fn get_ints<M: Fmi3Model, T>(
     n_values: size_t,
     to: fn(i32) -> T,
 ) -> fmi3Status {
-    guard3(c, func, allowed::GET, |inst: &mut Instance<M>| {
+    guard3(c, func, GET, |inst: &mut Instance<M>| {
         // SAFETY: FMI 3.0: the importer passes arrays of the stated lengths, or NULL (checked).
         let (Some(vrs), Some(out)) = (unsafe { slice(vr, nvr) }, unsafe {
             slice_mut(values, n_values)
         }) else {
             return null_arg(inst, func, "valueReferences or values");
         };
-        let refs = match refs(inst, func, vrs, kind, false, n_values) {
+        let refs = match get_refs(inst, func, vrs, kind, false, n_values) {
             Ok(r) => r.model,
             Err(e) => return e,
         };
@@ -252,14 +288,14 @@ pub unsafe fn get_string<M: Fmi3Model>(
     n_values: size_t,
 ) -> fmi3Status {
     const F: &str = "fmi3GetString";
-    guard3(c, F, allowed::GET, |inst: &mut Instance<M>| {
+    guard3(c, F, GET, |inst: &mut Instance<M>| {
         // SAFETY: FMI 3.0: the importer passes arrays of the stated lengths, or NULL (checked).
         let (Some(vrs), Some(out)) = (unsafe { slice(vr, nvr) }, unsafe {
             slice_mut(values, n_values)
         }) else {
             return null_arg(inst, F, "valueReferences or values");
         };
-        let refs = match refs(inst, F, vrs, Kind::String, false, n_values) {
+        let refs = match get_refs(inst, F, vrs, Kind::String, false, n_values) {
             Ok(r) => r.model,
             Err(e) => return e,
         };

@@ -35,6 +35,8 @@ pub struct Var3 {
     pub first: u32,
     pub len: u32,
     pub name: &'static str,
+    /// Whether it has a start value (what an importer may read in Instantiated).
+    pub start: bool,
 }
 
 /// The row of value reference `vr` in a table sorted by value reference.
@@ -146,6 +148,7 @@ mod tests {
             first: 0,
             len: 1,
             name: "a",
+            start: true,
         },
         Var3 {
             vr: 1,
@@ -153,6 +156,7 @@ mod tests {
             first: 1,
             len: 3,
             name: "b",
+            start: false,
         },
         Var3 {
             vr: 9,
@@ -160,6 +164,7 @@ mod tests {
             first: 0,
             len: 1,
             name: "time",
+            start: false,
         },
     ];
 

@@ -50,6 +50,9 @@ pub struct Var3 {
     pub index: usize,
     pub causality: String,
     pub variability: String,
+    /// Whether it has a start value (every element of an array, then): what FMI 3.0 lets an
+    /// importer read in Instantiated.
+    pub start: bool,
 }
 
 fn fmi3_type(ty2: &str) -> Result<(&'static str, u32), String> {
@@ -179,6 +182,7 @@ pub fn layout(vars: &[Var], root: &roxmltree::Node) -> Result<Vec<Var3>, String>
             index: i,
             causality: v.causality.clone(),
             variability: v.variability.clone(),
+            start: vars[i..i + len].iter().all(|w| w.start.is_some()),
         });
         i += len;
     }
@@ -200,8 +204,8 @@ pub fn render_table(layout: &[Var3]) -> String {
             (
                 v.vr,
                 format!(
-                    "    Var3 {{ vr: {}, kind: Kind::{kind}, first: {}, len: {}, name: {:?} }},",
-                    v.vr, v.first, v.len, v.name
+                    "    Var3 {{ vr: {}, kind: Kind::{kind}, first: {}, len: {}, name: {:?}, start: {} }},",
+                    v.vr, v.first, v.len, v.name, v.start
                 ),
             )
         })
@@ -209,7 +213,7 @@ pub fn render_table(layout: &[Var3]) -> String {
     rows.push((
         TIME_VR,
         format!(
-            "    Var3 {{ vr: {TIME_VR}, kind: Kind::Time, first: 0, len: 1, name: \"time\" }},"
+            "    Var3 {{ vr: {TIME_VR}, kind: Kind::Time, first: 0, len: 1, name: \"time\", start: false }},"
         ),
     ));
     rows.sort_by_key(|r| r.0);
@@ -536,11 +540,12 @@ mod tests {
         );
         assert!(xml.contains(r#"<Output valueReference="3"/>"#));
         assert!(xml.contains("canGetAndSetFMUState=\"true\""));
-        assert!(
-            table.contains("Var3 { vr: 1, kind: Kind::Float64, first: 1, len: 2, name: \"T\" }")
-        );
-        assert!(table
-            .contains("Var3 { vr: 300000, kind: Kind::String, first: 0, len: 1, name: \"s\" }"));
+        assert!(table.contains(
+            "Var3 { vr: 1, kind: Kind::Float64, first: 1, len: 2, name: \"T\", start: false }"
+        ));
+        assert!(table.contains(
+            "Var3 { vr: 300000, kind: Kind::String, first: 0, len: 1, name: \"s\", start: true }"
+        ));
         roxmltree::Document::parse(&xml).expect("well-formed");
     }
 }
