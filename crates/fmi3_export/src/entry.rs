@@ -174,34 +174,55 @@ fn refs<M: Fmi3Model>(
 /// 2.3.2, state Instantiated).
 const GET: u32 = allowed::GET | Mode::Instantiated as u32;
 
-/// [`refs`] for a getter: in Instantiated, only variables with a start value may be read (the
-/// others, outputs and `time` among them, have no value before initialization).
-fn get_refs<M: Fmi3Model>(
-    inst: &Instance<M>,
+/// The part every getter shares: the call guarded (allowed in [`GET`]), NULL arrays refused,
+/// the references checked against `kind` and `n_values` (in Instantiated, only variables with
+/// a start value may be read: the others, outputs and `time` among them, have no value before
+/// initialization); then `read` with the instance, the call's references, their FMI 2.0
+/// references and the values array.
+///
+/// # Safety
+/// FMI 3.0 arguments (see the module).
+#[allow(clippy::too_many_arguments)] // the standard's, and the reader
+unsafe fn getter<M: Fmi3Model, T>(
+    c: fmi3Instance,
     func: &str,
-    vrs: &[u32],
     kind: Kind,
     with_time: bool,
-    n_values: usize,
-) -> Result<Refs, fmi2Status> {
-    let r = refs(inst, func, vrs, kind, with_time, n_values)?;
-    if inst.phase().mode == Mode::Instantiated {
-        if let Some(v) = vrs
-            .iter()
-            .filter_map(|&vr| find(M::VARS, vr))
-            .find(|v| !v.start)
-        {
-            return Err(fail(
-                inst,
-                &format!(
-                    "{func}: {} has no value before initialization (in Instantiated, only \
-                     variables with a start value can be read)",
-                    v.name
-                ),
-            ));
+    vr: *const fmi3ValueReference,
+    nvr: size_t,
+    values: *mut T,
+    n_values: size_t,
+    read: impl FnOnce(&mut Instance<M>, &[u32], Refs, &mut [T]) -> fmi2Status,
+) -> fmi3Status {
+    guard3(c, func, GET, |inst: &mut Instance<M>| {
+        // SAFETY: FMI 3.0: the importer passes arrays of the stated lengths, or NULL (checked).
+        let (Some(vrs), Some(out)) = (unsafe { slice(vr, nvr) }, unsafe {
+            slice_mut(values, n_values)
+        }) else {
+            return null_arg(inst, func, "valueReferences or values");
+        };
+        let r = match refs(inst, func, vrs, kind, with_time, n_values) {
+            Ok(r) => r,
+            Err(e) => return e,
+        };
+        if inst.phase().mode == Mode::Instantiated {
+            if let Some(v) = vrs
+                .iter()
+                .filter_map(|&vr| find(M::VARS, vr))
+                .find(|v| !v.start)
+            {
+                return fail(
+                    inst,
+                    &format!(
+                        "{func}: {} has no value before initialization (in Instantiated, only \
+                         variables with a start value can be read)",
+                        v.name
+                    ),
+                );
+            }
         }
-    }
-    Ok(r)
+        read(inst, vrs, r, out)
+    })
 }
 
 /// fmi3GetFloat64: the model's values, `time` from the clock.
@@ -216,24 +237,16 @@ pub unsafe fn get_float64<M: Fmi3Model>(
     n_values: size_t,
 ) -> fmi3Status {
     const F: &str = "fmi3GetFloat64";
-    guard3(c, F, GET, |inst: &mut Instance<M>| {
-        // SAFETY: FMI 3.0: the importer passes arrays of the stated lengths, or NULL (checked).
-        let (Some(vrs), Some(out)) = (unsafe { slice(vr, nvr) }, unsafe {
-            slice_mut(values, n_values)
-        }) else {
-            return null_arg(inst, F, "valueReferences or values");
-        };
-        let r = match get_refs(inst, F, vrs, Kind::Float64, true, n_values) {
-            Ok(r) => r,
-            Err(e) => return e,
-        };
+    let read = |inst: &mut Instance<M>, vrs: &[u32], r: Refs, out: &mut [f64]| {
         // The model's values first, then `time` put in its places.
         let status = inst.get_real(F, &r.model, &mut out[..r.model.len()]);
         if r.times > 0 && status <= fmi2Status::fmi2Warning {
             place_times(M::VARS, vrs, out, inst.phase().clock.time);
         }
         status
-    })
+    };
+    // SAFETY: the caller's FMI 3.0 arguments, passed on.
+    unsafe { getter(c, F, Kind::Float64, true, vr, nvr, values, n_values, read) }
 }
 
 /// fmi3GetInt32 and fmi3GetBoolean (the model gives FMI 2.0 integers; `to` converts).
@@ -251,21 +264,11 @@ pub unsafe fn get_ints<M: Fmi3Model, T>(
     n_values: size_t,
     to: fn(i32) -> T,
 ) -> fmi3Status {
-    guard3(c, func, GET, |inst: &mut Instance<M>| {
-        // SAFETY: FMI 3.0: the importer passes arrays of the stated lengths, or NULL (checked).
-        let (Some(vrs), Some(out)) = (unsafe { slice(vr, nvr) }, unsafe {
-            slice_mut(values, n_values)
-        }) else {
-            return null_arg(inst, func, "valueReferences or values");
-        };
-        let refs = match get_refs(inst, func, vrs, kind, false, n_values) {
-            Ok(r) => r.model,
-            Err(e) => return e,
-        };
-        let mut got = Scratch::<i32>::new(refs.len());
+    let read = |inst: &mut Instance<M>, _: &[u32], r: Refs, out: &mut [T]| {
+        let mut got = Scratch::<i32>::new(r.model.len());
         let status = match kind {
-            Kind::Boolean => inst.get_boolean(func, &refs, &mut got),
-            _ => inst.get_integer(func, &refs, &mut got),
+            Kind::Boolean => inst.get_boolean(func, &r.model, &mut got),
+            _ => inst.get_integer(func, &r.model, &mut got),
         };
         if status <= fmi2Status::fmi2Warning {
             for (o, &v) in out.iter_mut().zip(got.iter()) {
@@ -273,7 +276,9 @@ pub unsafe fn get_ints<M: Fmi3Model, T>(
             }
         }
         status
-    })
+    };
+    // SAFETY: the caller's FMI 3.0 arguments, passed on.
+    unsafe { getter(c, func, kind, false, vr, nvr, values, n_values, read) }
 }
 
 /// fmi3GetString: pointers valid until the next call on this instance.
@@ -288,25 +293,17 @@ pub unsafe fn get_string<M: Fmi3Model>(
     n_values: size_t,
 ) -> fmi3Status {
     const F: &str = "fmi3GetString";
-    guard3(c, F, GET, |inst: &mut Instance<M>| {
-        // SAFETY: FMI 3.0: the importer passes arrays of the stated lengths, or NULL (checked).
-        let (Some(vrs), Some(out)) = (unsafe { slice(vr, nvr) }, unsafe {
-            slice_mut(values, n_values)
-        }) else {
-            return null_arg(inst, F, "valueReferences or values");
-        };
-        let refs = match get_refs(inst, F, vrs, Kind::String, false, n_values) {
-            Ok(r) => r.model,
-            Err(e) => return e,
-        };
-        match inst.get_string(F, &refs) {
-            Ok(ptrs) => {
-                out.copy_from_slice(&ptrs);
-                fmi2Status::fmi2OK
-            }
-            Err(s) => s,
+    let read = |inst: &mut Instance<M>, _: &[u32], r: Refs, out: &mut [fmi3String]| match inst
+        .get_string(F, &r.model)
+    {
+        Ok(ptrs) => {
+            out.copy_from_slice(&ptrs);
+            fmi2Status::fmi2OK
         }
-    })
+        Err(s) => s,
+    };
+    // SAFETY: the caller's FMI 3.0 arguments, passed on.
+    unsafe { getter(c, F, Kind::String, false, vr, nvr, values, n_values, read) }
 }
 
 /// fmi3SetFloat64, fmi3SetInt32, fmi3SetBoolean: the values converted by `from`, then the model's
