@@ -118,8 +118,17 @@ pub fn resource_uri() -> CString {
     CString::new(format!("file://{}", dir.display())).unwrap()
 }
 
-/// Messages received by one instance's logger.
+/// Messages received by one instance's logger: (status, message).
 pub type Messages = Mutex<Vec<(i32, String)>>;
+
+/// All messages of `log` so far, joined by newlines.
+pub fn joined(log: &Messages) -> String {
+    let m = log.lock().unwrap();
+    m.iter()
+        .map(|(_, s)| s.as_str())
+        .collect::<Vec<_>>()
+        .join("\n")
+}
 
 /// The logger: the FMU always calls it with the format "%s" and one string argument. Rust (stable)
 /// cannot define a variadic function; on the x86-64 ABIs of SysV and of Windows a variadic caller
@@ -223,11 +232,7 @@ impl Fmu {
 
     /// All messages logged so far, joined by newlines.
     pub fn log_text(&self) -> String {
-        let m = self.log.lock().unwrap();
-        m.iter()
-            .map(|(_, s)| s.as_str())
-            .collect::<Vec<_>>()
-            .join("\n")
+        joined(&self.log)
     }
 
     pub fn setup(&mut self, start: f64) -> i32 {

@@ -6,12 +6,11 @@
 #![allow(dead_code)]
 
 use std::ffi::{c_char, c_void, CStr, CString};
-use std::sync::Mutex;
 
 use HypersonicVehicle::fmi3;
 
-/// Messages received by one instance's logger: (fmi3Status, message).
-pub type Messages = Mutex<Vec<(i32, String)>>;
+/// Messages received by one instance's logger (the status an fmi3Status).
+pub use super::fmu::Messages;
 
 unsafe extern "C" fn capture(
     env: *mut c_void,
@@ -99,11 +98,7 @@ impl Fmu3 {
 
     /// All messages logged so far, joined by newlines.
     pub fn log_text(&self) -> String {
-        let m = self.log.lock().unwrap();
-        m.iter()
-            .map(|(_, s)| s.as_str())
-            .collect::<Vec<_>>()
-            .join("\n")
+        super::fmu::joined(&self.log)
     }
 
     /// Initialization from `start` s (no stop time), then Step Mode.
