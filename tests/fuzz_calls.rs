@@ -183,20 +183,9 @@ fn blob_mode(bytes: &[u8]) -> Option<Mode> {
     })
 }
 
-fn env_or<T: std::str::FromStr>(name: &str, default: T) -> T {
-    std::env::var(name)
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default)
-}
-
 #[test]
 fn ref_fmi2_fuzzed_call_sequences_keep_the_invariants() {
-    let calls = env_or("HV_FUZZ_CALLS", DEFAULT_CALLS);
-    let seeds: Vec<u64> = std::env::var("HV_FUZZ_SEEDS")
-        .ok()
-        .map(|s| s.split(',').filter_map(|x| x.trim().parse().ok()).collect())
-        .unwrap_or_else(|| DEFAULT_SEEDS.to_vec());
+    let (calls, seeds) = support::rng::budget(DEFAULT_CALLS, &DEFAULT_SEEDS);
     // One thread per seed: the runs are independent, so the 2 cores share them.
     let handles: Vec<_> = seeds
         .into_iter()

@@ -420,24 +420,13 @@ unsafe fn fuzz_state(
     }
 }
 
-fn env_or<T: std::str::FromStr>(key: &str, default: T) -> T {
-    std::env::var(key)
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default)
-}
-
 /// FMI 3.0 section 4.2: random call sequences keep the invariants of the module (no fatal status,
 /// a message with every non-OK status and no FMI 2.0 name in it, illegal calls refused exactly as
 /// the state machine says, finite Float64 reads, the FMU's own states restored, mutated ones
 /// refused or restored with finite reads).
 #[test]
 fn ref_fmi3_fuzzed_call_sequences_keep_the_invariants() {
-    let calls = env_or("HV_FUZZ_CALLS", DEFAULT_CALLS);
-    let seeds: Vec<u64> = std::env::var("HV_FUZZ_SEEDS")
-        .ok()
-        .map(|s| s.split(',').filter_map(|x| x.trim().parse().ok()).collect())
-        .unwrap_or_else(|| DEFAULT_SEEDS.to_vec());
+    let (calls, seeds) = support::rng::budget(DEFAULT_CALLS, &DEFAULT_SEEDS);
     let mut all = Tally::default();
     for seed in seeds {
         let t = fuzz(seed, calls);

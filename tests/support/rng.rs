@@ -23,3 +23,17 @@ impl Rng {
         xs[self.below(xs.len())]
     }
 }
+
+/// The budget of a fuzzer run: calls per seed from `HV_FUZZ_CALLS` and the seeds from
+/// `HV_FUZZ_SEEDS` (comma-separated), else the defaults.
+pub fn budget(default_calls: u64, default_seeds: &[u64]) -> (u64, Vec<u64>) {
+    let calls = std::env::var("HV_FUZZ_CALLS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default_calls);
+    let seeds = std::env::var("HV_FUZZ_SEEDS")
+        .ok()
+        .map(|s| s.split(',').filter_map(|x| x.trim().parse().ok()).collect())
+        .unwrap_or_else(|| default_seeds.to_vec());
+    (calls, seeds)
+}
