@@ -206,6 +206,8 @@ fn ref_fmi2_fuzzed_call_sequences_keep_the_invariants() {
         failures.extend(t.failures);
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+    // A short replay (scripts/test_memcheck.sh runs 10 000 calls) may restore no mutated
+    // state in Step Mode; the test command's budget always does.
     assert!(
         calls < 20_000 || mutated_stepped > 0,
         "no restored mutated state was stepped"
