@@ -33,7 +33,10 @@ command -v "$mingw" >/dev/null || die "$mingw not found (Debian package gcc-ming
 [ -f "$fmu" ] || die "$fmu not found: run packaging/build_fmu.py first"
 [ -f "$fmu3" ] || die "$fmu3 not found: run packaging/build_fmu.py first"
 
-work=$(mktemp -d /tmp/hv-wine.XXXXXX)
+# The work folder lives under target/, where cargo already runs programs: a /tmp mounted noexec
+# or small on some machine cannot stop wine there.
+mkdir -p target
+work=$(mktemp -d "$root/target/hv-wine.XXXXXX")
 export WINEPREFIX="$work/prefix" WINEDEBUG=-all
 # No Mono or Gecko installer prompts while the prefix is created (no .NET or HTML here).
 export WINEDLLOVERRIDES="mscoree,mshtml="
@@ -62,8 +65,36 @@ cflags=(-std=c11 -Wall -Wextra -Werror -pedantic -O2 -I include)
 cc "${cflags[@]}" tests/wine/scenario.c -ldl -lm -o "$work/bin/scenario"
 export WINEPATH
 WINEPATH=$(winpath "$work/stub")
-"$wine" wineboot --init >/dev/null 2>&1 || die "wineboot failed"
-"$wineserver" -w # the prefix is complete before the first test
+# Make the prefix. wineboot's exit status is not what is tested here (the programs below are):
+# a boot that fails but leaves a complete prefix (registry and system32) goes on with a warning;
+# one that leaves none is retried in a fresh prefix (twice), and the last one's output, the disk
+# and the user are printed before giving up, so that a failure says why.
+boot_prefix() {
+  local try rc
+  for try in 1 2 3; do
+    rc=0
+    { "$wine" wineboot --init && "$wineserver" -w; } >"$work/wineboot.log" 2>&1 || rc=$?
+    if [ "$rc" = 0 ]; then
+      [ "$try" = 1 ] || echo "test_wine: wineboot succeeded at attempt $try"
+      return 0
+    fi
+    if [ -f "$WINEPREFIX/system.reg" ] && [ -d "$WINEPREFIX/drive_c/windows/system32" ]; then
+      echo "test_wine: WARNING: wineboot exited $rc but the prefix is complete; its last lines:" >&2
+      tail -n 20 "$work/wineboot.log" >&2 || true
+      "$wineserver" -w 2>/dev/null || true
+      return 0
+    fi
+    echo "test_wine: wineboot attempt $try failed (exit $rc); its last lines:" >&2
+    tail -n 20 "$work/wineboot.log" >&2 || true
+    "$wineserver" -k 2>/dev/null || true
+    rm -rf "$WINEPREFIX"
+    sleep 2
+  done
+  df -h "$work" /tmp >&2 || true
+  id >&2 || true
+  return 1
+}
+boot_prefix || die "wineboot failed three times (output above)"
 
 read -r guid < <("$py" -c 'import sys, xml.etree.ElementTree as E; print(E.parse(sys.argv[1]).getroot().get("guid"))' "$unpacked/modelDescription.xml")
 read -r -a vrs < <("$py" tests/wine/compare_traces.py vrs "$unpacked/modelDescription.xml")
@@ -72,7 +103,7 @@ vr_altitude=$("$py" -c 'import sys, xml.etree.ElementTree as E; print(next(v.get
 stage "the C loader on the win64 DLL"
 res_win=$(winpath "$unpacked/resources")
 res_uri_path=${res_win//\\//}
-res_uri_path=${res_uri_path// /%20} # Z:/tmp/hv-wine.X/fmu%20dir/resources
+res_uri_path=${res_uri_path// /%20} # Z:/.../target/hv-wine.X/fmu%20dir/resources
 for uri in "file:///$res_uri_path" "file:/$res_uri_path" "file://localhost/$res_uri_path" "file:///$res_uri_path/"; do
   out=$("$wine" "$work/bin/loader.exe" "$(winpath "$dll")" "$uri" "$guid" "$vr_altitude" "${vrs[0]}" 2>&1) \
     || { echo "$out"; die "loader failed with $uri"; }
