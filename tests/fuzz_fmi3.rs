@@ -15,8 +15,10 @@
 //!   instance in the mode it holds);
 //! - every Float64 read with fmi3OK is finite (`time` included);
 //! - a serialized state the FMU wrote deserializes and restores; a mutated one is refused or
-//!   restores a state whose reads are finite. As in the FMI 2.0 fuzzer, a restored mutated state
-//!   is not stepped (tests/fuzz/states.rs says why) until a reset or a valid state.
+//!   restores a state whose reads are finite. As in the FMI 2.0 fuzzer (tests/fuzz/states.rs), a
+//!   restored mutated state in Step Mode is stepped once, when one step is cheap: it steps with
+//!   finite reads, or stops or refuses with a message; it then takes no further step until a
+//!   reset or a valid state (a mutated state may be legal and slow to fly).
 //!
 //! `cargo test --test fuzz_fmi3` runs [`DEFAULT_CALLS`] calls for each of [`DEFAULT_SEEDS`];
 //! `HV_FUZZ_CALLS`, `HV_FUZZ_SEEDS` change them (scripts/test_memcheck.sh replays a few under
@@ -27,6 +29,7 @@ mod support;
 use support::rng::Rng;
 use support::state_mutation::{mutate, saved_mode_bits};
 
+use fmi3_export::vars::Kind;
 use std::ffi::CString;
 use support::fmu3::{vr3, Fmu3};
 use HypersonicVehicle::fmi3;
@@ -122,6 +125,8 @@ struct Tally {
     mutated: u64,
     mutated_refused: u64,
     mutated_restored: u64,
+    /// Restored mutated states in Step Mode that took a step.
+    mutated_stepped: u64,
     valid_restored: u64,
 }
 
@@ -349,16 +354,29 @@ unsafe fn fuzz_state(
     tally: &mut Tally,
 ) -> (i32, Option<(St, f64, bool)>) {
     match r.below(3) {
-        0 if states.len() < 4 => {
-            let mut p = std::ptr::null_mut();
-            // SAFETY: a live instance; out pointer valid.
+        0 => {
+            // A new state while the pool has room, then into one of the pool's (FMI 3.0 section
+            // 2.2.6.6 lets the FMU overwrite the state it is given), so that states of every
+            // mode keep entering the pool.
+            let k = (states.len() == 4).then(|| r.below(4));
+            let mut p = k.map_or(std::ptr::null_mut(), |k| states[k].0);
+            // SAFETY: a live instance; out pointer valid, NULL or a state of this instance.
             let s = unsafe { fmi3::fmi3GetFMUState(f.c, &mut p) } as i32;
             if s == OK {
-                states.push((p, st, f.t));
+                match k {
+                    Some(k) => {
+                        assert_eq!(
+                            p, states[k].0,
+                            "fmi3GetFMUState reuses the state it is given"
+                        );
+                        states[k] = (p, st, f.t);
+                    }
+                    None => states.push((p, st, f.t)),
+                }
             }
             (s, None)
         }
-        0 | 1 if !states.is_empty() => {
+        1 if !states.is_empty() => {
             let (p, saved, t) = states[r.below(states.len())];
             let mut size = 0;
             // SAFETY: a live instance and a state of it.
@@ -414,9 +432,89 @@ unsafe fn fuzz_state(
                 Some((OK, time)) => time[0],
                 _ => 0.0,
             };
+            // SAFETY: a live instance.
+            if to == Step && unsafe { cheap_to_step(f) } {
+                tally.mutated_stepped += 1;
+                // SAFETY: a live instance in Step Mode at `t`.
+                let (to, t) = unsafe { step_mutated(f, t) };
+                return (s, Some((to, t, false)));
+            }
             (s, Some((to, t, false)))
         }
         _ => (OK, None),
+    }
+}
+
+/// Whether one step of 0.01 s of the restored state costs at most about ten sub-steps (the FMI
+/// 2.0 fuzzer's rule, tests/fuzz/states.rs): a mutated state may hold an integrator step or an
+/// update interval of 1e-300 s, which the FMU honours, or the error-controlled integrator at a
+/// tolerance no step meets.
+///
+/// # Safety
+/// `f` is live.
+unsafe fn cheap_to_step(f: &Fmu3) -> bool {
+    let vrs = [
+        "integrator_step",
+        "thermal_update_interval",
+        "structure_update_interval",
+    ]
+    .map(vr3);
+    let (s, v) = f.get(&vrs, 3);
+    let mut method = 0;
+    // SAFETY: one value reference, one value.
+    let s2 = unsafe { fmi3::fmi3GetInt32(f.c, &vr3("integrator_method"), 1, &mut method, 1) };
+    s == OK && s2 as i32 == OK && v.iter().all(|&x| x >= 1e-3) && method != 5
+}
+
+/// One step of 0.01 s from `t` of a restored mutated state: OK with every Float64 finite, or a
+/// stop (terminateSimulation) or a refusal with a message. Returns the machine's state and the
+/// time after it.
+///
+/// # Safety
+/// `f` is live, in Step Mode at `t`.
+unsafe fn step_mutated(f: &Fmu3, t: f64) -> (St, f64) {
+    let before = f.log.lock().unwrap().len();
+    let (mut ev, mut term, mut early, mut last) = (true, true, true, f64::NAN);
+    // SAFETY: a live instance; out pointers valid.
+    let s = unsafe {
+        fmi3::fmi3DoStep(
+            f.c, t, 0.01, false, &mut ev, &mut term, &mut early, &mut last,
+        )
+    } as i32;
+    assert_ne!(
+        s,
+        FATAL,
+        "a restored mutated state stepped: {}",
+        f.log_text()
+    );
+    if s != OK {
+        let log = f.log.lock().unwrap();
+        assert!(
+            log[before..].iter().any(|(_, m)| !m.is_empty()),
+            "a restored mutated state stepped with {s} silently"
+        );
+    }
+    if s == OK || s == DISCARD {
+        let floats: Vec<(u32, usize)> = fmi3::FMI3_VARS
+            .iter()
+            .filter(|v| matches!(v.kind, Kind::Float64 | Kind::Time))
+            .map(|v| (v.vr, v.len as usize))
+            .collect();
+        let vrs: Vec<u32> = floats.iter().map(|x| x.0).collect();
+        let (g, y) = f.get(&vrs, floats.iter().map(|x| x.1).sum());
+        assert_eq!(g, OK, "every Float64 after a step: {}", f.log_text());
+        assert!(
+            y.iter().all(|v| v.is_finite()),
+            "a restored mutated state stepped to non-finite Float64s"
+        );
+    }
+    match s {
+        OK => (Step, t + 0.01),
+        DISCARD => {
+            assert!(term && last >= t && last <= t + 0.01, "stopped at {last}");
+            (Stopped, last)
+        }
+        _ => (Step, t),
     }
 }
 
@@ -434,8 +532,15 @@ fn ref_fmi3_fuzzed_call_sequences_keep_the_invariants() {
         all.mutated += t.mutated;
         all.mutated_refused += t.mutated_refused;
         all.mutated_restored += t.mutated_restored;
+        all.mutated_stepped += t.mutated_stepped;
         all.valid_restored += t.valid_restored;
     }
+    // A short replay (scripts/test_memcheck.sh) may restore no mutated state in Step Mode; the
+    // test command's budget always does.
+    assert!(
+        calls < DEFAULT_CALLS || all.mutated_stepped > 0,
+        "no restored mutated state was stepped: {all:?}"
+    );
     // The run did what the invariants are about: valid states restored, mutated ones both
     // refused and (checksum repaired, contents plausible) restored.
     assert!(
