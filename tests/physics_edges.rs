@@ -1,6 +1,7 @@
 //! The physics at the edges, through the C API: every parameter at and beyond the limits the model
-//! documents (modelDescription.xml declares no min/max; the limits are those of the parameter
-//! descriptions and of the model's checks), extreme inputs, and trims at 200 random points of the
+//! documents (modelDescription.xml declares no max, and a min for initial_soak_time alone; the
+//! limits are those of the parameter descriptions and of the model's checks), extreme inputs,
+//! and trims at 200 random points of the
 //! envelope. Each run must end in one of three ways (FMI 2.0.4 section 4.2.3):
 //! - finite outputs throughout;
 //! - fmi2Discard with a message, fmi2Terminated true and fmi2LastSuccessfulTime inside the step;
