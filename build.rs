@@ -419,8 +419,10 @@ fn unknown_dependencies(u: &roxmltree::Node, section: &str) -> Result<Vec<usize>
 /// * in `<Outputs>` and `<Derivatives>` they name inputs only (the knowns of a co-simulation
 ///   master at a communication point; the FMU's own states stay inside it), 1-based;
 /// * a derivative depends on the same inputs in `<Derivatives>` as in `<Outputs>`;
-/// * in `<InitialUnknowns>` they name parameters and inputs, and the inputs are exactly the
-///   ones of `<Outputs>` (initialization evaluates the same outputs with the same inputs).
+/// * in `<InitialUnknowns>` they name every parameter (conservatively: the trim, and with it
+///   every initial value, depends on nearly all of them, and a parameter added later must not be
+///   left out) and inputs, and the inputs are exactly the ones of `<Outputs>` (initialization
+///   evaluates the same outputs with the same inputs).
 ///
 /// Returns, per variable (document order), the inputs it depends on as a bit mask over the
 /// inputs in document order.
@@ -478,7 +480,19 @@ fn check_dependencies(root: &roxmltree::Node, vars: &[Var]) -> Result<Vec<u64>, 
         }
         masks[i - 1] = m;
     }
+    let parameters: Vec<usize> = (0..vars.len())
+        .filter(|&i| vars[i].causality == "parameter")
+        .map(|i| i + 1)
+        .collect();
     for (i, deps) in section("InitialUnknowns")? {
+        if let Some(p) = parameters.iter().find(|p| !deps.contains(p)) {
+            return Err(format!(
+                "InitialUnknowns: {} does not list the parameter {} (index {p}): every initial \
+                 unknown depends on every parameter",
+                vars[i - 1].name,
+                vars[p - 1].name
+            ));
+        }
         let mut m = 0;
         for &d in &deps {
             let known = vars

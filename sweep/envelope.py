@@ -10,12 +10,12 @@ d_alpha[k+n] = sum a_i d_alpha[k+n-i] by least squares, and the roots z of the c
 polynomial give s = ln(z) / dt; the unstable root is the one with the largest real part. Order 2
 (``short_period_root``) fits the two short-period roots; order 3 (which can take up a bending
 pair) must agree, ``sp_order_spread`` is their difference. At the default trim (Mach 8,
-85 000 ft) this gives +2.05 /s; the linearization (manual, "Linear models"; ``--example linearize``) gives
-+2.06 /s. The TPS and structure updates are held off during this run
-(``thermal_update_interval`` and ``structure_update_interval`` set to ``freeze_s``): the first TPS
-update at t = 1 s heats the wall from its initial 294 K, which changes the aerodynamic forces and
-kicks the open-loop vehicle by about 5e-4 rad of alpha within a second, more than the pulse's
-response.
+85 000 ft) this gives +1.757 /s; the linear model (manual, "Linear models"; ``linear_model``)
+gives +1.772 /s. The TPS and structure updates are held off during this run
+(``thermal_update_interval`` and ``structure_update_interval`` set to ``freeze_s``), so that the
+fit sees the airframe at its initial wall alone. From the default start (the wall in equilibrium
+with the trimmed flight) they matter little: with updates every 1 s the root moves by 4e-5 /s,
+every 0.5 s by 4e-3 /s (measured at the default trim).
 """
 
 import time

@@ -53,8 +53,8 @@ def test_zip_entries_use_forward_slashes_and_no_dot_prefix(fmu_path):
 BINARIES = {"linux64": "binaries/linux64/HypersonicVehicle.so", "win64": "binaries/win64/HypersonicVehicle.dll"}
 
 #: A lean binary: the FMU is at most 4 MB, the manual and the full-rate reference results
-#: included. Stripped, the two libraries deflate to about 1.6 MB together (manual, "Platforms");
-#: with the debug info they made a 12 MB FMU for linux64 alone.
+#: included. Stripped, the two libraries deflate to about 1.95 MB together; with its debug info
+#: the linux64 library alone deflates to about 3.75 MB (manual, "Platforms").
 MAX_FMU_BYTES = 4 * 1024 * 1024
 
 
