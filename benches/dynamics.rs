@@ -1,7 +1,8 @@
 //! Criterion benchmarks of the coupled vehicle: one derivative evaluation (atmosphere, forebody,
 //! scramjet, aerodynamics, modal forces, equations of motion) and a 1-second doStep of the
 //! default scenario (RK4 at 0.01 s plus one TPS and one structure update); a full linearization
-//! at the trim (A, B, C, D by central differences: 2 (n + m) = 28 derivative evaluations).
+//! at the trim (A, B, C, D by central differences: 2 (n + m) = 32 derivative evaluations with
+//! the default actuators, 14 states and 2 inputs).
 use criterion::{criterion_group, criterion_main, Criterion};
 use HypersonicVehicle::model::config::DEFAULT_VEHICLE_JSON;
 use HypersonicVehicle::model::vehicle::{default_scenario, Inputs, Simulation};
