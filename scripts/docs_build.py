@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Builds the manual (docs/manual, Sphinx with MyST Markdown) into a folder of static HTML that
 works offline and from `file://`: the theme's files are local, the equations MathML, the linear
-studies page (docs/linear/) copied beside it. Warnings are errors (a broken cross-reference or a
-missing include fails the build).
+studies page (docs/linear/) copied beside it, and the pages' pictures of it taken from there rather
+than from a second copy in _images/ (the FMU ships the manual, and its size is limited). Warnings
+are errors (a broken cross-reference or a missing include fails the build).
 
     python scripts/docs_build.py [--out docs/manual/_build/html]
 
@@ -48,7 +49,31 @@ def build(out: pathlib.Path = OUT) -> pathlib.Path:
     (out / ".buildinfo").unlink(missing_ok=True)
     (out / "objects.inv").unlink(missing_ok=True)
     shutil.copytree(ROOT / "docs" / "linear", out / "linear", ignore=shutil.ignore_patterns("provenance"))
+    share_linear_images(out)
     return out
+
+
+def share_linear_images(out: pathlib.Path) -> list[str]:
+    """Points the pages at linear/NAME for every _images/NAME that is the same file, and removes
+    the copy in _images/; returns the names shared."""
+    images, linear = out / "_images", out / "linear"
+    same = [
+        p.name
+        for p in sorted(images.glob("*"))
+        if (linear / p.name).is_file() and (linear / p.name).read_bytes() == p.read_bytes()
+    ]
+    for page in out.rglob("*.html"):
+        if page.parent == linear:
+            continue
+        text = page.read_text(encoding="utf-8")
+        new = text
+        for name in same:
+            new = new.replace(f'_images/{name}"', f'linear/{name}"')
+        if new != text:
+            page.write_text(new, encoding="utf-8")
+    for name in same:
+        (images / name).unlink()
+    return same
 
 
 def main() -> int:

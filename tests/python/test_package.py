@@ -75,7 +75,7 @@ def test_fmpy_info_lists_both_platforms(fmu_path):
     assert "linux64" in platforms and "win64" in platforms, r.stdout
 
 
-def test_fmu_is_at_most_2_mb(fmu_path):
+def test_fmu_is_at_most_4_mib(fmu_path):
     size = fmu_path.stat().st_size
     assert size <= MAX_FMU_BYTES, f"{fmu_path} is {size} bytes"
 
@@ -355,6 +355,18 @@ def test_documentation_is_the_manual_and_lists_every_variable_with_its_unit(unzi
         assert v.name in rows, v.name
         if v.unit:
             assert rows[v.name][3].split(" (")[0] == v.unit, (v.name, v.unit, rows[v.name])
+
+
+def test_documentation_ships_no_file_twice(unzip_dir):
+    # The manual's pictures of the linear studies page are taken from linear/, not copied into
+    # _images/ as well (scripts/docs_build.py): each byte of documentation/ counts against the
+    # size limit above.
+    seen: dict[bytes, str] = {}
+    for p in sorted((unzip_dir / "documentation").rglob("*")):
+        if p.is_file() and p.stat().st_size > 1024:
+            rel = str(p.relative_to(unzip_dir))
+            assert p.read_bytes() not in seen, f"{rel} is the same file as {seen.get(p.read_bytes())}"
+            seen[p.read_bytes()] = rel
 
 
 def test_reference_results_at_the_default_experiments_step(unzip_dir, md):
