@@ -27,7 +27,7 @@
 mod support;
 
 use support::rng::Rng;
-use support::state_mutation::{repair_checksum, saved_mode_bits, NASTY};
+use support::state_mutation::{repair_checksum, saved_mode, NASTY};
 
 use std::ffi::{c_char, CStr, CString};
 use support::fmu::{self, Fmu, CAPTURES_LOG, DISCARD, ERROR, OK};
@@ -172,14 +172,15 @@ fn count(ty: &str) -> u32 {
 
 /// The mode a serialized state was saved in.
 fn blob_mode(bytes: &[u8]) -> Option<Mode> {
-    Some(match saved_mode_bits(bytes)? {
-        1 => Instantiated,
-        2 => Init,
-        4 => StepComplete,
-        16 => StepFailed,
-        64 => Terminated,
-        128 => Error,
-        _ => return None,
+    use fmi2_export::machine::Mode as M;
+    Some(match saved_mode(bytes)? {
+        M::Instantiated => Instantiated,
+        M::InitializationMode => Init,
+        M::StepComplete => StepComplete,
+        M::StepFailed => StepFailed,
+        M::Terminated => Terminated,
+        M::Error => Error,
+        M::StepInProgress | M::StepCanceled | M::Fatal => return None,
     })
 }
 

@@ -27,7 +27,7 @@
 mod support;
 
 use support::rng::Rng;
-use support::state_mutation::{mutate, saved_mode_bits};
+use support::state_mutation::{mutate, saved_mode};
 
 use fmi3_export::vars::Kind;
 use std::ffi::CString;
@@ -102,16 +102,18 @@ fn some_vrs(r: &mut Rng) -> (Vec<u32>, usize) {
     (vrs, (values as i64 + off).max(0) as usize)
 }
 
-/// The state of the machine a serialized state holds (`fmi2_export::machine::Mode`'s bits).
+/// The state of the machine a serialized state holds (FMI 3.0's names for the FMI 2.0 modes the
+/// export layer keeps).
 fn saved_state(bytes: &[u8]) -> Option<St> {
-    Some(match saved_mode_bits(bytes)? {
-        1 => Instantiated,
-        2 => Init,
-        4 => Step,
-        16 => Stopped,
-        64 => Terminated,
-        128 => Failed,
-        _ => return None,
+    use fmi2_export::machine::Mode as M;
+    Some(match saved_mode(bytes)? {
+        M::Instantiated => Instantiated,
+        M::InitializationMode => Init,
+        M::StepComplete => Step,
+        M::StepFailed => Stopped,
+        M::Terminated => Terminated,
+        M::Error => Failed,
+        M::StepInProgress | M::StepCanceled | M::Fatal => return None,
     })
 }
 

@@ -4,6 +4,7 @@
 #![allow(dead_code)]
 
 use super::rng::Rng;
+use fmi2_export::machine::{restorable_mode, Mode};
 
 /// Reals a hostile host might pass.
 pub const NASTY: [f64; 14] = [
@@ -33,13 +34,13 @@ pub fn repair_checksum(b: &mut [u8]) {
     }
 }
 
-/// The mode a serialized state was saved in, as the bits of `fmi2_export::machine::Mode`
-/// (layout: src/fmi2/state_io.rs and Instance::save_state: magic, version, the GUID's length
-/// and bytes, the format word, then the mode).
-pub fn saved_mode_bits(bytes: &[u8]) -> Option<u64> {
+/// The mode a serialized state was saved in, read as the FMU reads it
+/// (`fmi2_export::machine::restorable_mode` of the word after the GUID and the format word:
+/// src/fmi2/state_io.rs and Instance::save_state); None if it names no restorable mode.
+pub fn saved_mode(bytes: &[u8]) -> Option<Mode> {
     let glen = u32::from_le_bytes(bytes.get(12..16)?.try_into().ok()?) as usize;
     let at = 16 + glen + 8;
-    Some(u64::from_le_bytes(bytes.get(at..at + 8)?.try_into().ok()?))
+    restorable_mode(u64::from_le_bytes(bytes.get(at..at + 8)?.try_into().ok()?)).ok()
 }
 
 /// A mutated copy of one of the valid `blobs` (not empty, none empty): bit flips, a truncation,
