@@ -31,7 +31,7 @@ use support::state_mutation::{mutate, saved_mode};
 
 use fmi3_export::vars::Kind;
 use std::ffi::CString;
-use support::fmu3::{vr3, Fmu3};
+use support::fmu3::{vr3, vrs_of, Fmu3};
 use HypersonicVehicle::fmi3;
 
 const DEFAULT_CALLS: u64 = 20_000;
@@ -497,13 +497,8 @@ unsafe fn step_mutated(f: &Fmu3, t: f64) -> (St, f64) {
         );
     }
     if s == OK || s == DISCARD {
-        let floats: Vec<(u32, usize)> = fmi3::FMI3_VARS
-            .iter()
-            .filter(|v| matches!(v.kind, Kind::Float64 | Kind::Time))
-            .map(|v| (v.vr, v.len as usize))
-            .collect();
-        let vrs: Vec<u32> = floats.iter().map(|x| x.0).collect();
-        let (g, y) = f.get(&vrs, floats.iter().map(|x| x.1).sum());
+        let (vrs, n) = vrs_of(&[Kind::Float64, Kind::Time]);
+        let (g, y) = f.get(&vrs, n);
         assert_eq!(g, OK, "every Float64 after a step: {}", f.log_text());
         assert!(
             y.iter().all(|v| v.is_finite()),

@@ -17,7 +17,7 @@ use std::ffi::CString;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use support::fmu::{self, Fmu, H, OK};
-use support::fmu3::{vr3, Fmu3};
+use support::fmu3::{vr3, vrs_of, Fmu3};
 use HypersonicVehicle::fmi3;
 
 thread_local! {
@@ -198,14 +198,9 @@ fn fmi3_get_set_and_do_step_allocate_nothing() {
     use fmi3_export::vars::Kind;
     let mut f = Fmu3::instantiate("no_alloc3").expect("instantiate");
     assert_eq!(f.initialize(0.0), OK, "{}", f.log_text());
-    let of = |kinds: &[Kind]| -> (Vec<u32>, usize) {
-        let vars = fmi3::FMI3_VARS.iter().filter(|v| kinds.contains(&v.kind));
-        let vrs: Vec<u32> = vars.clone().map(|v| v.vr).collect();
-        (vrs, vars.map(|v| v.len as usize).sum())
-    };
-    let (reals, n_reals) = of(&[Kind::Float64, Kind::Time]);
-    let (ints, n_ints) = of(&[Kind::Int32]);
-    let (bools, n_bools) = of(&[Kind::Boolean]);
+    let (reals, n_reals) = vrs_of(&[Kind::Float64, Kind::Time]);
+    let (ints, n_ints) = vrs_of(&[Kind::Int32]);
+    let (bools, n_bools) = vrs_of(&[Kind::Boolean]);
     assert!(n_reals > reals.len(), "arrays are read whole");
     let mut values = vec![0.0; n_reals];
     let mut int_values = vec![0i32; n_ints];

@@ -42,6 +42,16 @@ pub fn vr3(name: &str) -> u32 {
         .vr
 }
 
+/// The FMI 3.0 value references of every variable of `kinds`, in table order, and the number of
+/// values they read (arrays whole).
+pub fn vrs_of(kinds: &[fmi3_export::vars::Kind]) -> (Vec<u32>, usize) {
+    let vars = fmi3::FMI3_VARS.iter().filter(|v| kinds.contains(&v.kind));
+    (
+        vars.clone().map(|v| v.vr).collect(),
+        vars.map(|v| v.len as usize).sum(),
+    )
+}
+
 /// The instantiation token: the FMI 2.0 GUID.
 pub fn token() -> CString {
     super::fmu::guid()
